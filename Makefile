@@ -4,7 +4,7 @@ BUILD      ?= build
 BUILD_ASAN ?= build-asan
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
-DEBS = cmake g++ make pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev libgtest-dev libhdf5-dev python3-matplotlib
+DEBS = cmake g++ make pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev libgtest-dev libhdf5-dev python3-matplotlib ninja-build
 
 .PHONY: all deps build demo test test-asan bench clean
 
@@ -20,8 +20,12 @@ deps:
 	  fi; \
 	fi
 
+# Ninja when the machine has it (it schedules the build's targets better than make on 2 cores); a
+# folder keeps the generator it was first configured with.
+GENERATOR = $$(command -v ninja >/dev/null && echo -G Ninja)
+
 $(BUILD)/CMakeCache.txt:
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS)
+	cmake -S . -B $(BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS)
 
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j$(JOBS)
@@ -37,7 +41,7 @@ test: build
 
 # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer (second build folder).
 test-asan: deps
-	cmake -S . -B $(BUILD_ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DFOWT_SANITIZE=ON -DFOWT_BUILD_BENCH=OFF $(CMAKE_ARGS)
+	cmake -S . -B $(BUILD_ASAN) $$([ -f $(BUILD_ASAN)/CMakeCache.txt ] || echo $(GENERATOR)) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DFOWT_SANITIZE=ON -DFOWT_BUILD_BENCH=OFF $(CMAKE_ARGS)
 	cmake --build $(BUILD_ASAN) -j$(JOBS)
 	cd $(BUILD_ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 FOWT_SANITIZED=1 ctest --output-on-failure -j$(JOBS)
 

@@ -1,5 +1,13 @@
 # One GoogleTest executable per source folder; tests/<module>/ mirrors <module>/.
 include(GoogleTest)
+# Under the sanitizers the test code itself is built at -O0: it is set-up and assertions, the physics
+# it calls is in the libraries (which keep -O1), and at -O1 the sanitizers double the compile time of
+# these GoogleTest-heavy files. (The Release tests keep -O3: at -O1 their run time grows by a third,
+# because the linker keeps the test files' copies of the Eigen kernels they share with the libraries.)
+set(FOWT_TEST_OPT "")
+if(FOWT_SANITIZE)
+  set(FOWT_TEST_OPT -O0)
+endif()
 set(FOWT_TEST_LIBS_core fowt_core)
 set(FOWT_TEST_LIBS_hydro fowt_hydro fowt_post)  # post: Welch spectra of generated seas
 set(FOWT_TEST_LIBS_structure fowt_structure)
@@ -21,6 +29,7 @@ foreach(m core hydro structure mooring aero control post coupling io apps)
       FOWT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       FOWT_CLI="$<TARGET_FILE:fowtsim>")
     add_dependencies(tests_${m} fowtsim)
+    target_compile_options(tests_${m} PRIVATE ${FOWT_TEST_OPT})
     gtest_discover_tests(tests_${m} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
     if(FOWT_PCH)  # one precompiled header for every test executable (top-level CMakeLists.txt)
       if(NOT FOWT_TEST_PCH_FROM)
