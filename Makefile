@@ -46,6 +46,7 @@ test-asan: deps
 	cd $(BUILD_ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 FOWT_SANITIZED=1 ctest --output-on-failure -j$(JOBS)
 
 bench: build
+	cmake --build $(BUILD) -j$(JOBS) --target benchmarks
 	$(BUILD)/bin/bench_platform
 
 clean:

@@ -11,10 +11,10 @@
 #include <fstream>
 #include <string>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "apps/commands.hpp"
+#include "core/eigenproblems.hpp"
 #include "core/error.hpp"
 #include "coupling/simulation.hpp"
 #include "io/case_file.hpp"
@@ -89,7 +89,7 @@ void system_modes(coupling::FloatingPlatform& p, const std::string& stem) {
       Kr(i, j) = K(idx[static_cast<std::size_t>(i)], idx[static_cast<std::size_t>(j)]);
     }
   // K may be slightly unsymmetric (mooring): eigenvalues of M^-1 K.
-  Eigen::EigenSolver<MatX> es(Mr.partialPivLu().solve(Kr));
+  const EigenDecomposition es = eigen_decompose(Mr.partialPivLu().solve(Kr));
   std::vector<std::string> names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   if (const auto* t = p.tower())
     for (const auto& md : t->tower().modes()) names.push_back("tower " + md.name);
@@ -98,7 +98,7 @@ void system_modes(coupling::FloatingPlatform& p, const std::string& stem) {
     VecX shape;
   };
   std::vector<Mode> modes;
-  for (int i = 0; i < m; ++i) modes.push_back({es.eigenvalues()(i).real(), es.eigenvectors().col(i).real()});
+  for (int i = 0; i < m; ++i) modes.push_back({es.values(i).real(), es.vectors.col(i).real()});
   std::sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) { return a.w2 < b.w2; });
 
   std::ofstream f(stem + "_system_modes.csv");

@@ -1,9 +1,11 @@
 file(GLOB FOWT_BENCH_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${FOWT_BENCH_SRC})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
+  # Not part of `all`: `make test` (and the CI) need not compile them; `make bench` builds them.
+  add_executable(${name} EXCLUDE_FROM_ALL ${src})
   target_link_libraries(${name} PRIVATE fowt_io)
 endforeach()
 target_compile_definitions(bench_platform PRIVATE FOWT_SOURCE_DIR_BENCH="${CMAKE_SOURCE_DIR}")
 target_compile_definitions(bench_wave_drift PRIVATE FOWT_SOURCE_DIR_BENCH="${CMAKE_SOURCE_DIR}")
 target_compile_definitions(bench_rotor_aero PRIVATE FOWT_REFERENCE_DIR_BENCH="${FOWT_REFERENCE_DIR}")
+add_custom_target(benchmarks DEPENDS bench_platform bench_rotor_aero bench_wave_drift)

@@ -4,8 +4,9 @@
 #include <cmath>
 #include <complex>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+
+#include "core/eigenproblems.hpp"
 
 namespace fowt::coupling {
 
@@ -18,9 +19,9 @@ std::vector<LinearMode> linear_modes(const LinearModel& lm) {
   A.topRightCorner(n, n).setIdentity();
   A.bottomLeftCorner(n, n) = -Mlu.solve(lm.K);
   A.bottomRightCorner(n, n) = -Mlu.solve(lm.B);
-  const Eigen::EigenSolver<MatX> es(A);
-  const Eigen::VectorXcd& lam = es.eigenvalues();
-  const Eigen::MatrixXcd& vec = es.eigenvectors();
+  const EigenDecomposition es = eigen_decompose(A);
+  const Eigen::VectorXcd& lam = es.values;
+  const Eigen::MatrixXcd& vec = es.vectors;
   const double scale = std::sqrt(std::max(1e-300, (Mlu.solve(lm.K)).cwiseAbs().maxCoeff()));
   std::vector<bool> used(static_cast<std::size_t>(2 * n), false);
   for (int i = 0; i < 2 * n; ++i) {

@@ -1,9 +1,9 @@
 #include "structure/modal.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <string>
 
+#include "core/eigenproblems.hpp"
 #include "core/error.hpp"
 
 namespace fowt::structure {
@@ -14,17 +14,17 @@ ModalResult modal_analysis(const MatX& M, const MatX& K, int n_modes) {
                 " but K is " + std::to_string(K.rows()) + "x" + std::to_string(K.cols()));
   const MatX Ks = 0.5 * (K + K.transpose());
   const MatX Ms = 0.5 * (M + M.transpose());
-  Eigen::GeneralizedSelfAdjointEigenSolver<MatX> es(Ks, Ms, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
-  if (es.info() != Eigen::Success)
+  const SymmetricEigenDecomposition es = generalized_symmetric_eigen(Ks, Ms);
+  if (!es.ok)
     throw NumericalError("modal_analysis: the generalized eigensolver failed (is M positive definite?)");
   const long n = (n_modes <= 0 || n_modes > Ks.rows()) ? Ks.rows() : n_modes;
   ModalResult r;
   r.omega_rads.resize(n);
   r.freq_hz.resize(n);
-  r.shapes = es.eigenvectors().leftCols(n);  // normalised so that Phi^T M Phi = I
-  const double scale = std::max(1.0, std::abs(es.eigenvalues().maxCoeff()));
+  r.shapes = es.vectors.leftCols(n);  // normalised so that Phi^T M Phi = I
+  const double scale = std::max(1.0, std::abs(es.values.maxCoeff()));
   for (long i = 0; i < n; ++i) {
-    const double lam = es.eigenvalues()(i);
+    const double lam = es.values(i);
     if (lam < -1e-10 * scale)
       throw NumericalError("modal_analysis: mode " + std::to_string(i + 1) + " has omega^2 = " + std::to_string(lam) +
                            " < 0: the structure is unstable (compression beyond its buckling load?)");

@@ -1,10 +1,11 @@
 # One GoogleTest executable per source folder; tests/<module>/ mirrors <module>/.
 include(GoogleTest)
-# Under the sanitizers the test code itself is built at -O0: it is set-up and assertions, the physics
-# it calls is in the libraries (which keep -O1), and at -O1 the sanitizers double the compile time of
-# these GoogleTest-heavy files. (The Release tests keep -O3: at -O1 their run time grows by a third,
-# because the linker keeps the test files' copies of the Eigen kernels they share with the libraries.)
-set(FOWT_TEST_OPT "")
+# The test code itself is set-up and assertions; the physics it calls is in the libraries, which keep
+# the build type's optimisation. Under the sanitizers the test files are built at -O0 (at -O1 the
+# sanitizers double the compile time of these GoogleTest-heavy files); in Release at -O2 (10-20 %
+# less compile time than -O3). Not lower in Release: at -O1 the suite runs a third longer, because
+# the linker keeps the test files' copies of the Eigen kernels they share with the libraries.
+set(FOWT_TEST_OPT "$<$<CONFIG:Release>:-O2>")
 if(FOWT_SANITIZE)
   set(FOWT_TEST_OPT -O0)
 endif()

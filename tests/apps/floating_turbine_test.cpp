@@ -32,9 +32,14 @@ using fowt::test::mean_after;
 TEST(FloatingTurbine, Oc4RatedWindStillWaterMeanPower) {
   const fs::path dir = fs::temp_directory_path() / ("fowt_oc4_5mw_" + std::to_string(::getpid()));
   fs::create_directories(dir);
+  // Under the sanitizers the same coupled path runs for 20 s (memory errors show at once; the
+  // physics below needs the 100 s of settling, in the Release build).
+  const bool sanitized = std::getenv("FOWT_SANITIZED") != nullptr;
   const std::string cmd = std::string(FOWT_CLI) + " run " + FOWT_SOURCE_DIR +
-                          "/cases/oc4_5mw/rated_still_water.yaml -o " + dir.string() + " --quiet";
+                          "/cases/oc4_5mw/rated_still_water.yaml -o " + dir.string() + " --quiet" +
+                          (sanitized ? " --set simulation.t_end=20" : "");
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  if (sanitized) GTEST_SKIP() << "sanitizer build: the 20 s run completed; the power check needs the Release build's 100 s";
   const auto t = fowt::io::read_openfast_out((dir / "rated_still_water.out").string());
   const double P = mean_after(t, "GenPwr", 100.0);
   std::printf("OC4 + NREL 5 MW, 11.4 m/s, still water: GenPwr %.1f kW, RotSpeed %.3f rpm, PtfmSurge %.2f m, "

@@ -55,10 +55,13 @@ TEST(SweepCli, SameSummaryWhateverTheThreadsAndRanksAndItResumes) {
   ASSERT_FALSE(sa.empty());
   EXPECT_EQ(sa, slurp(b / "summary.csv"));
   // Two ranks, one after the other (design i is rank i mod 2's); the second writes the summary.
-  ASSERT_EQ(run("sweep " + kStudy + " -o " + c.string(), "OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=0"), 0);
-  EXPECT_FALSE(fs::exists(c / "summary.csv"));
-  ASSERT_EQ(run("sweep " + kStudy + " -o " + c.string(), "OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=1"), 0);
-  EXPECT_EQ(sa, slurp(c / "summary.csv"));
+  // (Release build only: under the sanitizers it repeats the one-thread run's code, at 10 s a sweep.)
+  if (!std::getenv("FOWT_SANITIZED")) {
+    ASSERT_EQ(run("sweep " + kStudy + " -o " + c.string(), "OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=0"), 0);
+    EXPECT_FALSE(fs::exists(c / "summary.csv"));
+    ASSERT_EQ(run("sweep " + kStudy + " -o " + c.string(), "OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=1"), 0);
+    EXPECT_EQ(sa, slurp(c / "summary.csv"));
+  }
   if (std::system("command -v mpirun > /dev/null 2>&1") == 0 && !std::getenv("FOWT_SANITIZED")) {
     const fs::path m = fresh_temp_dir("fowt_sweep_m_");
     const int rc = run("sweep " + kStudy + " -o " + m.string() + " --threads 1",

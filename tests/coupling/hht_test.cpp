@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
+#include "core/eigenproblems.hpp"
 
 #include "core/error.hpp"
 #include "coupling/hht_integrator.hpp"
@@ -74,7 +74,7 @@ TEST(Hht, SpectralRadiusAtHighFrequency) {
       hht.step(s, h);
       A.col(j) << s.q(0), h * s.v(0), h * h * s.a(0);
     }
-    const double rho = A.eigenvalues().cwiseAbs().maxCoeff();
+    const double rho = eigen_decompose(MatX(A), false).values.cwiseAbs().maxCoeff();
     const double rho_ref = (1.0 + alpha) / (1.0 - alpha);
     EXPECT_NEAR(rho, rho_ref, 1e-3 * rho_ref) << "alpha = " << alpha;
   }

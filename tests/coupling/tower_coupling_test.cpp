@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
+#include "core/eigenproblems.hpp"
 
 #include "coupling/floating_platform.hpp"
 #include "coupling/hht_integrator.hpp"
@@ -74,9 +74,10 @@ std::vector<double> frequencies(FloatingPlatform& p) {
       Mr(i, j) = M(idx[i], idx[j]);
       Kr(i, j) = K(idx[i], idx[j]);
     }
-  Eigen::GeneralizedSelfAdjointEigenSolver<MatX> es(0.5 * (Kr + Kr.transpose()), 0.5 * (Mr + Mr.transpose()));
+  const SymmetricEigenDecomposition es =
+      generalized_symmetric_eigen(0.5 * (Kr + Kr.transpose()), 0.5 * (Mr + Mr.transpose()), false);
   std::vector<double> w;
-  for (int i = 0; i < m; ++i) w.push_back(std::sqrt(std::max(0.0, es.eigenvalues()(i))));
+  for (int i = 0; i < m; ++i) w.push_back(std::sqrt(std::max(0.0, es.values(i))));
   return w;
 }
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <functional>
 
-#include <Eigen/Eigenvalues>
+#include "core/eigenproblems.hpp"
 
 #include "core/error.hpp"
 #include "structure/beam_model.hpp"
@@ -122,8 +122,7 @@ TEST(BeamGeometricStiffness, BucklingLoadsOfTipLoadAndOwnWeight) {
     const int nf = b.n_dof() - 6;
     const MatX K = b.stiffness_fixed_base(false);
     const MatX Kg = b.geometric_stiffness().bottomRightCorner(nf, nf);
-    Eigen::GeneralizedSelfAdjointEigenSolver<MatX> es(-Kg, K);
-    return 1.0 / es.eigenvalues().maxCoeff();
+    return 1.0 / generalized_symmetric_eigen(-Kg, K, false).values.maxCoeff();
   };
   BeamModelInput tip = uniform(20);
   tip.tip_axial_load_N = 1.0e6;
