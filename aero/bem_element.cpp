@@ -24,6 +24,9 @@ void BemOptions::validate(const char* where) const {
 namespace {
 
 constexpr double kMinLoss = 1e-4;
+// AeroDyn's limits of the induction factors (OpenFAST BEMTUncoupled.f90, BEMT_MaxInduction = (1.5, 1.0),
+// BEMT_MinInduction = -1).
+constexpr double kMaxAxialInduction = 1.5, kMaxTangentialInduction = 1.0, kMinInduction = -1.0;
 constexpr double kEps = 1e-6;  // bracket margin from phi = 0, pi [rad] (Ning 2014 uses a small epsilon)
 
 /// 0 for x <= 0, 1 for x >= 1, C1-smooth in between (3 x^2 - 2 x^3).
@@ -289,6 +292,15 @@ ElementSolution solve_element(const ElementGeometry& g, const ElementInflow& v, 
       found = bracket_near(R, p, lim_lo, lim_hi, opt.warm_start_step_rad, opt.warm_start_max_rad, lo, hi, flo, fhi);
       sol.warm_started = found;
     }
+    // Nearly edgewise-free inflow: the in-plane speed small beside the axial one (a parked or idling
+    // rotor). Ning's brackets then hold several roots (one near the undisturbed angle, others with
+    // the wake stopped, a -> 1, next to phi = 0 or pi) and Brent may take any; the root nearest the
+    // undisturbed angle phi0 = atan2(Vx, Vy) is the one the flow reaches from rest, as the warm start
+    // would follow it.
+    if (!found && std::abs(v.vy_ms) < 0.05 * vmag) {
+      const double lim_lo = phi > 0.0 ? kWarmEps : -kPi + kWarmEps, lim_hi = phi > 0.0 ? kPi - kWarmEps : -kWarmEps;
+      found = bracket_near(R, phi, lim_lo, lim_hi, opt.warm_start_step_rad, opt.warm_start_max_rad, lo, hi, flo, fhi);
+    }
     // Ning 2014's brackets for Vx, Vy > 0, in order: the momentum/windmill region, the propeller
     // brake region, then phi beyond 90 deg; mirrored into the quadrant of (Vx, Vy).
     const double brackets[3][2] = {{kEps, 0.5 * kPi}, {-0.25 * kPi, -kEps}, {0.5 * kPi, kPi - kEps}};
@@ -344,6 +356,20 @@ ElementSolution solve_element(const ElementGeometry& g, const ElementInflow& v, 
         sol.region = im.region;
         sol.residual = std::abs(im.residual);
         sol.iterations = iters;
+        // Induction limits, as AeroDyn's (BEMT_MaxInduction / BEMT_MinInduction in OpenFAST's
+        // BEMTUncoupled.f90): -1 <= a <= 1.5, -1 <= a' <= 1, the inflow angle then re-formed from the
+        // limited factors. Where the in-plane speed Vy passes through zero (a parked rotor that
+        // barely turns) the equations admit roots with a' -> infinity and an in-plane relative
+        // speed Vy (1 + a') of hundreds of m/s; limited, every root gives the same small swirl and
+        // the loads stay continuous in Vy. Operating, |a'| > 1 happens only at the root cylinder.
+        const double a_lim = std::clamp(a, kMinInduction, kMaxAxialInduction);
+        const double ap_lim = std::clamp(ap, kMinInduction, kMaxTangentialInduction);
+        if (a_lim != a || ap_lim != ap) {
+          a = a_lim;
+          ap = ap_lim;
+          phi = std::atan2(v.vx_ms * (1.0 - a), v.vy_ms * (1.0 + ap));
+          sol.induction_limited = true;
+        }
       } else {
         sol.region = BemRegion::not_converged;
       }

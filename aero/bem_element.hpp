@@ -90,6 +90,8 @@ struct ElementSolution {
   double residual = 0.0;   ///< |R(phi)| at the solution (R normalised by |V|) [-]
   int iterations = 0;      ///< Brent iterations (residual evaluations of the bracketing not counted)
   bool warm_started = false;  ///< the root was bracketed around the guess
+  bool induction_limited = false;  ///< a or a' was held to AeroDyn's limits (-1 <= a <= 1.5, |a'| <= 1)
+                                   ///< and phi re-formed from them
   BemRegion region = BemRegion::no_induction;
   bool converged() const { return region != BemRegion::not_converged; }
 };

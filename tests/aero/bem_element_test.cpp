@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "aero/bem_element.hpp"
 #include "aero_test_support.hpp"
@@ -172,4 +173,32 @@ TEST(BemElement, SkewCorrectionRedistributesAxialInduction) {
   const double f = 15 * kPi / 32 * (40.0 / 63.0) * std::tan(chi / 2);
   EXPECT_NEAR(up.a, base.a * (1 + f), 1e-9);
   EXPECT_NEAR(down.a, base.a * (1 - f), 1e-9);
+}
+
+// A parked rotor that barely turns: blades feathered (85-95 deg), the wind through the disc, the
+// in-plane speed Vy passing through zero. Two things keep the element continuous there: the root
+// nearest the undisturbed inflow angle is taken (not one with the wake stopped, a -> 1, beside
+// phi = 0 or pi), and the induction is held to AeroDyn's limits (|a'| <= 1, -1 <= a <= 1.5: OpenFAST
+// BEMTUncoupled.f90, BEMT_MaxInduction), so the in-plane relative speed Vy (1 + a') stays within
+// 2 |Vy| instead of the hundreds of m/s of swirl the equations also admit. References: a feathered
+// blade induces almost nothing (a < 1e-2); tan(phi) = Vx (1 - a) / (Vy (1 + a')) then puts phi
+// within 2 |Vy| / Vx of 90 deg, so the flow angle, and with it the loads, tend from both sides to
+// the no-induction state at Vy = 0 (phi = 90 deg, W = Vx: ZeroInPlaneVelocityHasNoInduction).
+TEST(BemElement, ParkedRotorContinuousThroughZeroInPlaneSpeed) {
+  const AirfoilPolar af = test::synthetic_polar();
+  const BemOptions o;  // tangential induction on
+  for (double rr : {0.3, 0.5, 0.7, 0.9}) {
+    const ElementGeometry g = geom(63.0 * rr, 3.5 - 2.0 * rr, 85.0 + 10.0 * (1 - rr));
+    const double vx = 10.0;
+    for (double vy : {-0.1, -0.03, -0.01, -0.001, -1e-5, 1e-5, 0.001, 0.01, 0.03, 0.1}) {
+      const ElementSolution s = solve_element(g, ElementInflow{vx, vy}, af, o);
+      const std::string at = "r/R " + std::to_string(rr) + " vy " + std::to_string(vy) + " a " + std::to_string(s.a) +
+                             " ap " + std::to_string(s.ap) + " phi " + std::to_string(s.phi_rad);
+      ASSERT_TRUE(s.converged()) << at;
+      EXPECT_LT(std::abs(s.a), 1e-2) << at;
+      EXPECT_LE(std::abs(s.ap), 1.0) << at;
+      EXPECT_LT(s.w_ms, std::hypot(vx, vy) * (1.0 + 1e-3)) << at;
+      EXPECT_LE(std::abs(s.phi_rad - 0.5 * kPi), 2.0 * std::abs(vy) / vx * 1.01 + 1e-12) << at;
+    }
+  }
 }
