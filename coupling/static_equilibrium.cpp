@@ -1,11 +1,13 @@
 #include "coupling/static_equilibrium.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <Eigen/LU>
 
 #include "core/error.hpp"
+#include "core/rotation.hpp"
 
 namespace fowt::coupling {
 
@@ -57,8 +59,20 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
   };
   VecX F = rest_forces(p, r.q, v0, M);
   double res = norm(F);
-  // Converged at 1 N (and 100 N m): far below any load that moves a platform or a tower.
-  for (r.iterations = 0; r.iterations < max_iterations && res > 1.0; ++r.iterations) {
+  // Converged at 1 N (and 100 N m): far below any load that moves a platform or a tower; or when the
+  // Newton step itself is below 1 mm in translation, 1e-4 rad (0.006 deg) in rotation and 0.1 mm of
+  // tower modal amplitude: the loads of an operating rotor (iterated BEM, averaged over three
+  // azimuths) carry a small noise, tens of N on a 10 MW rotor, that no position can cancel and that
+  // the line search cannot follow (on a soft surge or yaw mooring it means a fraction of a mm).
+  auto step_small = [&](const VecX& d) {
+    for (int i = 0; i < m; ++i) {
+      const int j = idx[static_cast<std::size_t>(i)];
+      if (std::abs(d(i)) >= (j < 3 ? 1e-3 : 1e-4)) return false;
+    }
+    return true;
+  };
+  bool step_converged = false;
+  for (r.iterations = 0; r.iterations < max_iterations && res > 1.0 && !step_converged; ++r.iterations) {
     p.tangent(0.0, r.q, v0, C, K);
     MatX Kr(m, m);
     VecX Fr(m);
@@ -70,6 +84,16 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
     if (!d.allFinite())
       throw NumericalError("static equilibrium: singular stiffness (a free DOF without restoring: give it a mooring "
                            "or freeze it)");
+    if (step_small(d)) {
+      dq_full.setZero();
+      for (int i = 0; i < m; ++i) dq_full(idx[static_cast<std::size_t>(i)]) = d(i);
+      p.increment_pos(q_try, r.q, dq_full);
+      r.q = q_try;
+      F = rest_forces(p, r.q, v0, M);
+      res = norm(F);
+      step_converged = true;
+      break;
+    }
     // Backtracking: the first of the steps 1, 1/2, 1/4, ... that cuts the residual by a tenth; else
     // the one that reduced it most (Newton overshooting a kink of the loads, e.g. a pontoon on the
     // waterline, would otherwise swing from side to side); else the smallest.
@@ -102,9 +126,26 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
   }
   p.set_still_water(false);
   r.residual = res;
-  if (res > 1.0)
+  if (res > 1.0 && !step_converged) {
+    // Where it is stuck: the DOF with the largest residual, and the pose.
+    static const char* kNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+    int worst = idx[0];
+    for (int i = 0; i < m; ++i) {
+      const int j = idx[static_cast<std::size_t>(i)];
+      if (std::abs(F(j)) / (j >= 3 && j < 6 ? 100.0 : 1.0) >
+          std::abs(F(worst)) / (worst >= 3 && worst < 6 ? 100.0 : 1.0))
+        worst = j;
+    }
+    const std::string dof = worst < 6 ? kNames[worst] : "tower mode " + std::to_string(worst - 5);
+    const RigidMotion pm = FloatingPlatform::unpack(r.q, v0);
+    const Vec3 e = euler_from_rotation(pm.orientation) * (180.0 / kPi);
+    char pose[160];
+    std::snprintf(pose, sizeof pose, "surge %.3f m, sway %.3f m, heave %.3f m, roll %.3f, pitch %.3f, yaw %.3f deg",
+                  pm.position_m.x(), pm.position_m.y(), pm.position_m.z(), e.x(), e.y(), e.z());
     throw NumericalError("static equilibrium did not converge in " + std::to_string(max_iterations) +
-                         " iterations (residual " + std::to_string(res) + " N)");
+                         " iterations (residual " + std::to_string(res) + " N, largest in " + dof +
+                         (worst >= 3 && worst < 6 ? " [N m / 100 m]" : "") + ", at " + pose + ")");
+  }
   return r;
 }
 

@@ -4,7 +4,9 @@
 /// K dq = F(q, v_rotor) on the free platform DOFs and the tower modes, K the system's own tangent
 /// (hydrostatics, mooring, gravity, tower), with step halving when the residual grows. The rotor's
 /// azimuth is held; the thrust is azimuth-averaged over a blade passage implicitly by evaluating at
-/// a few azimuths.
+/// a few azimuths. Converged when the largest residual is below 1 N (moments: 100 N m), or when the
+/// Newton step is below 1 mm, 1e-4 rad and 0.1 mm of tower modal amplitude (an operating rotor's
+/// loads carry a small iteration noise no position cancels).
 #include "coupling/floating_platform.hpp"
 
 namespace fowt::coupling {
