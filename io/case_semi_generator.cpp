@@ -217,9 +217,14 @@ SemiParameters read_semi_parameters(const Node& n, double depth_m) {
   p.payload_kg = m.non_negative("payload", 0.0);
 
   if (auto f = n.optional_child("fairleads")) {
-    f->allow_only({"radius", "z"});
+    f->allow_only({"radius", "z", "above_keel"});
     if (f->has("radius")) p.fairlead_radius_m = f->positive("radius");  // default: on the column's surface
-    p.fairlead_z_m = f->number("z");
+    if (f->has("z") && f->has("above_keel"))
+      f->error_at("above_keel", "give the fairleads' height once: z (from the SWL) or above_keel (from the keel)");
+    else if (f->has("above_keel"))
+      p.fairlead_above_keel_m = f->positive("above_keel");
+    else
+      p.fairlead_z_m = f->number("z");
   }
   return p;
 }

@@ -274,14 +274,15 @@ SemiDesign generate_semi(const SemiParameters& p, const hydro::SeaEnvironment& s
   for (const auto& m : d.masses) d.platform_mass_kg += m.mass_kg;
   d.imbalance_kg = d.displacement_kg - d.platform_mass_kg - p.payload_kg;
 
-  if (p.fairlead_z_m) {
+  if (p.fairlead_z_m || p.fairlead_above_keel_m) {
     // Given radius, or on the outer surface of the offset column at that height (the base column's
     // up to its top): OC4's fairleads at 40.868 m = 28.868 + 24 / 2, on the base columns' top edge.
-    const double z = *p.fairlead_z_m;
+    const double z = p.fairlead_z_m ? *p.fairlead_z_m : l.keel + *p.fairlead_above_keel_m;
     double radius = p.fairlead_radius_m ? *p.fairlead_radius_m : 0.0;
     if (!p.fairlead_radius_m) {
       if (!(z > l.keel && z < l.top)) {
-        problem("fairleads.z", "z = " + format_number(z) + " m is not on the offset columns (keel " + format_number(l.keel) +
+        problem(p.fairlead_z_m ? "fairleads.z" : "fairleads.above_keel",
+                "z = " + format_number(z) + " m is not on the offset columns (keel " + format_number(l.keel) +
                                    " m, top " + format_number(l.top) + " m): give fairleads.radius, or a z between them");
         return d;
       }

@@ -76,10 +76,12 @@ struct SemiParameters {
   std::optional<SemiMassItem> structure; ///< the dry structure; ballast water = the rest
   double payload_kg = 0.0;               ///< carried besides (tower, RNA, mooring pull) [kg]
   std::optional<double> ballast_density_kgm3;  ///< default: the sea water density
-  // Fairleads: one per offset column, on its heading, at height fairlead_z_m (body frame) and
-  // fairlead_radius_m from the platform centre or, when that is empty, on the column's outer surface
-  // at that height (the base column's up to and including its top). None without fairlead_z_m.
-  std::optional<double> fairlead_radius_m, fairlead_z_m;
+  // Fairleads: one per offset column, on its heading, at height fairlead_z_m (body frame) or
+  // fairlead_above_keel_m above the keel (a point of the structure: it rides with the hull when the
+  // draft changes), and fairlead_radius_m from the platform centre or, when that is empty, on the
+  // column's outer surface at that height (the base column's up to and including its top). None
+  // without a height; at most one of the two heights.
+  std::optional<double> fairlead_radius_m, fairlead_z_m, fairlead_above_keel_m;
 };
 
 /// What the generator produced, and the problems (key path below `platform.semi`, message).

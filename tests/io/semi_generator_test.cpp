@@ -143,6 +143,26 @@ TEST(SemiGenerator, Oc4FairleadsAsTheMooringDeck) {
               d.displacement_kg, d.platform_mass_kg + p.payload_kg, d.imbalance_kg);
 }
 
+// Fairleads given above the keel are points of the structure: OC4's 6 m above its keel at 20 m draft
+// are the MAP deck's (40.868 m, z = -14 m: DEFINITION.md), and at 5 m more draft they are 5 m lower.
+TEST(SemiGenerator, FairleadsAboveTheKeelRideWithTheHull) {
+  io::SemiParameters p = oc4_parameters();
+  p.fairlead_radius_m.reset();  // on the base column's surface at that height: 28.868 + 24 / 2
+  p.fairlead_z_m.reset();
+  p.fairlead_above_keel_m = 6.0;
+  p.total_kg = 1.3473e7;
+  p.whole = io::SemiMassItem{1.3473e7, -13.46, Vec3(22.51, 22.51, 30.17), Mat3::Zero()};
+  const io::SemiDesign d = io::generate_semi(p, hydro::SeaEnvironment{});
+  ASSERT_TRUE(d.problems.empty());
+  ASSERT_EQ(d.fairleads_m.size(), 3u);
+  EXPECT_LT((d.fairleads_m[1] - Vec3(-40.868, 0, -14)).norm(), 1e-3);
+  p.draft_m = 25.0;
+  p.height_m = 37.0;  // the same column tops (+12 m)
+  const io::SemiDesign deeper = io::generate_semi(p, hydro::SeaEnvironment{});
+  ASSERT_EQ(deeper.fairleads_m.size(), 3u);
+  EXPECT_NEAR(deeper.fairleads_m[1].z(), -19.0, 1e-12);
+}
+
 // Total-mass mode with the draft solved: weight = buoyancy at the solved draft.
 TEST(SemiGenerator, TotalMassModeBalancesWeightAndBuoyancy) {
   io::SemiParameters p = oc4_parameters();
@@ -313,6 +333,16 @@ TEST(SemiGeneratorBadInput, MassModesAndTypos) {
   EXPECT_NE(e.find("platform.semi.mass.total: give either total"), std::string::npos) << e;
   const std::string e2 = input_error(replaced(kSemi, "  semi:\n", "  masses: []\n  semi:\n"));
   EXPECT_NE(e2.find("platform.masses: not with platform.semi"), std::string::npos) << e2;
+}
+
+TEST(SemiGeneratorBadInput, FairleadHeightGivenTwice) {
+  const std::string e = input_error(kSemi + "    fairleads: {z: -14, above_keel: 6}\n");
+  EXPECT_NE(e.find("semi.yaml:14: platform.semi.fairleads.above_keel: give the fairleads' height once"), std::string::npos)
+      << e;
+  // Above the column top (keel -20 m, top +12 m).
+  const std::string e2 = input_error(kSemi + "    fairleads: {above_keel: 40}\n");
+  EXPECT_NE(e2.find("platform.semi.fairleads.above_keel"), std::string::npos) << e2;
+  EXPECT_NE(e2.find("z = 20 m is not on the offset columns"), std::string::npos) << e2;
 }
 
 // Heave-plate study design 4 (h 30 m, D 10 m, plate 24 m x 10.5 % h) cannot carry the 14,710 t.
