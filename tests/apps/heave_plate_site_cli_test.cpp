@@ -2,6 +2,7 @@
 // run of design 3 operating with the floating DTU 10 MW (controller dtu10mw_nautilus_floating) against
 // the land-based steady state at 10.5 m/s, and a short parked run (feathered, idling).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -113,4 +114,38 @@ TEST(HeavePlateSiteRuns, ParkedRunCompletes) {
   EXPECT_LT(std::abs(fowt::test::mean_after(t, "RotSpeed", 30.0)), 0.5);
   EXPECT_LT(std::abs(fowt::test::mean_after(t, "RotThrust", 30.0)), 50.0);
   EXPECT_LT(std::abs(fowt::test::mean_after(t, "PtfmPitch", 30.0)), 1.0);
+}
+
+// The grid study's base (site_screening.yaml: design 3 with the DTU 10 MW operating at the site) with
+// a thinner, smaller heave plate (20 m x 14 % of h), the fairleads fixed to the structure as the grid
+// study has them. The operating rotor's loads (iterated BEM, averaged over azimuths) carry a noise of
+// tens of N that once stalled the static equilibrium (exit 3, "did not converge": residual 53 N); it
+// converges on the Newton step now (docs/coupling.md). Reference: the generator solves the draft for
+// the system's mass plus the lines' vertical pull at rest (design3_platform.yaml), so the moored
+// system floats at the tide, heave +3.5 m; the thrust's moment and the upwind line's extra pull move
+// it by centimetres (< 0.2 m), and it pitches downwind (0-6 deg).
+TEST(HeavePlateSiteRuns, ScreeningEquilibriumOfAThinPlateDesignConverges) {
+  if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "Release build only (the sanitizer build runs the equilibrium with a rotor in shorter tests)";
+  const fs::path dir = scratch("screen");
+  const std::string set = " --set platform.semi.offset_columns.base.diameter=20"
+                          " --set platform.semi.offset_columns.base.height_fraction=0.14"
+                          " --set 'platform.semi.fairleads={above_keel: 12.2}'";
+  const std::string cmd = std::string(FOWT_CLI) + " linear " + kStudy + "site_screening.yaml -o " + dir.string() + set +
+                          " 2>&1";
+  std::string log;
+  int status = -1;
+  if (FILE* p = ::popen(cmd.c_str(), "r")) {
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, p)) log += buf;
+    status = ::pclose(p);
+  }
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
+  double heave = NAN, pitch = NAN;
+  const auto at = log.find("Equilibrium (calm water");
+  ASSERT_NE(at, std::string::npos) << log;
+  std::sscanf(log.c_str() + log.find("heave", at), "heave %lf", &heave);
+  std::sscanf(log.c_str() + log.find("pitch", at), "pitch %lf", &pitch);
+  EXPECT_NEAR(heave, 3.5, 0.2) << log;
+  EXPECT_GT(pitch, 0.0) << log;
+  EXPECT_LT(pitch, 6.0) << log;
 }
