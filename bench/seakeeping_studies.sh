@@ -3,11 +3,12 @@
 # runs them with `fowtsim sweep`:
 #   rao:  the regular-wave RAO study, 7 headings x 7 wavelengths, 400 s each (rao_study.yaml);
 #   seas: the ITTC sea states SS4, SS5, SS6 x 7 headings, 3660 s each (sea_states.yaml).
-# Each with 2 threads (all designs) and with 1 thread; efficiency = t1 / (2 t2).
+# Each whole study with 2 threads, and the first heading's designs (7 RAO runs, 3 sea states) with 1
+# thread; efficiency = (t1 per run) / (2 x t2 per run).
 #   bench/seakeeping_studies.sh [rao|seas|all] [full|quick]      (needs build/bin/fowtsim: make build)
-# quick: the 1-thread run takes the first heading's designs only and the sea-state runs are cut to
-# 900 s; the full study's wall times are scaled from them (the cost per simulated second is constant
-# after the set-up, which is part of what is timed). Run it on a quiet machine.
+# quick: the sea-state runs are cut to 900 s and the full study's wall times scaled from them (the
+# cost per simulated second is constant after the set-up, which is part of what is timed).
+# Run it on a quiet machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 F=$PWD/build/bin/fowtsim
@@ -40,12 +41,8 @@ variant() {  # SRC DST HEADINGS [T_END]
 }
 H7="[0, 30, 60, 90, 120, 150, 180]"
 if [ "$what" != seas ]; then
-  if [ "$mode" = quick ]; then
-    variant "$S/rao_study.yaml" "$T/rao1.yaml" "[0]"
-    study "RAO study (7 headings x 7 frequencies x 400 s)" "$S/rao_study.yaml" 49 "$T/rao1.yaml" 7 1
-  else
-    study "RAO study (7 headings x 7 frequencies x 400 s)" "$S/rao_study.yaml" 49 "$S/rao_study.yaml" 49 1
-  fi
+  variant "$S/rao_study.yaml" "$T/rao1.yaml" "[0]"
+  study "RAO study (7 headings x 7 frequencies x 400 s)" "$S/rao_study.yaml" 49 "$T/rao1.yaml" 7 1
 fi
 if [ "$what" != rao ]; then
   if [ "$mode" = quick ]; then
@@ -53,6 +50,7 @@ if [ "$what" != rao ]; then
     variant "$S/sea_states.yaml" "$T/seas1.yaml" "[0]" 900
     study "sea states (3 ITTC x 7 headings x 3660 s; timed at 900 s)" "$T/seas2.yaml" 21 "$T/seas1.yaml" 3 "$(awk 'BEGIN{print 3660/900}')"
   else
-    study "sea states (3 ITTC x 7 headings x 3660 s)" "$S/sea_states.yaml" 21 "$S/sea_states.yaml" 21 1
+    variant "$S/sea_states.yaml" "$T/seas1.yaml" "[0]"
+    study "sea states (3 ITTC x 7 headings x 3660 s)" "$S/sea_states.yaml" 21 "$T/seas1.yaml" 3 1
   fi
 fi

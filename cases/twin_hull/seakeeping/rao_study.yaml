@@ -7,7 +7,7 @@ title: Twin-hull semi, regular-wave RAOs in seven headings at the model test's s
 # (= fowtsim's direction_deg for the bow at +x, regular_wave.yaml). 49 time-domain runs on the
 # four lumped-mass lines, each fitted over whole periods from 150 s to 400 s.
 # Run: build/bin/fowtsim sweep cases/twin_hull/seakeeping/rao_study.yaml -o out/rao --plot
-# (about 7 minutes on 2 cores). Table: out/rao/summary.csv, per design <channel>_rao_<unit>/m,
+# (3.8 minutes on 2 cores: bench/seakeeping_studies.sh). Table: out/rao/summary.csv, per design <channel>_rao_<unit>/m,
 # <channel>_h1_phase_deg (lead over the wave at the origin) and FAIRTEN<k>_rao_N/m; compare with
 # `fowtsim linear cases/twin_hull/seakeeping/regular_wave.yaml --set linear.headings_deg=[0,30,60,90,120,150,180]`.
 base: regular_wave.yaml

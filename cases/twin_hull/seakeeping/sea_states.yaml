@@ -7,7 +7,7 @@ title: Twin-hull semi, ITTC sea states SS4, SS5, SS6 in seven headings, 1 h each
 # zero-crossing period and most probable 3 h maximum (<ch>_mpm3h_<unit>) are in the summary, and
 # the runs' .out files are kept in OUTPUT/designs/ for `fowtsim stats --exceedance` and `fowtsim psd`.
 # Run: build/bin/fowtsim sweep cases/twin_hull/seakeeping/sea_states.yaml -o out/seas
-# (21 h of simulated time on lumped-mass lines: about half an hour on 2 cores).
+# (21 h of simulated time on lumped-mass lines: 16.4 min on 2 cores, bench/seakeeping_studies.sh).
 base: ittc_sea.yaml
 parameters:
   - name: sea_state
