@@ -292,7 +292,7 @@ ElementSolution solve_element(const ElementGeometry& g, const ElementInflow& v, 
       found = bracket_near(R, p, lim_lo, lim_hi, opt.warm_start_step_rad, opt.warm_start_max_rad, lo, hi, flo, fhi);
       sol.warm_started = found;
     }
-    // Nearly edgewise-free inflow: the in-plane speed small beside the axial one (a parked or idling
+    // Nearly axial inflow: the in-plane speed small beside the axial one (a parked or idling
     // rotor). Ning's brackets then hold several roots (one near the undisturbed angle, others with
     // the wake stopped, a -> 1, next to phi = 0 or pi) and Brent may take any; the root nearest the
     // undisturbed angle phi0 = atan2(Vx, Vy) is the one the flow reaches from rest, as the warm start
