@@ -49,12 +49,11 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
   }
   MatX M, C, K;
   VecX dq_full = VecX::Zero(p.n_vel()), q_try;
+  // |F_j| with moments in N m / 100 m, and the largest of it over the free DOFs.
+  auto scaled = [](const VecX& F, int j) { return std::abs(F(j)) / (j >= 3 && j < 6 ? 100.0 : 1.0); };
   auto norm = [&](const VecX& F) {
     double x = 0.0;
-    for (int i = 0; i < m; ++i) {
-      const int j = idx[static_cast<std::size_t>(i)];
-      x = std::max(x, std::abs(F(j)) / (j >= 3 && j < 6 ? 100.0 : 1.0));  // moments in N m / 100 m
-    }
+    for (int i = 0; i < m; ++i) x = std::max(x, scaled(F, idx[static_cast<std::size_t>(i)]));
     return x;
   };
   VecX F = rest_forces(p, r.q, v0, M);
@@ -130,12 +129,8 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
     // Where it is stuck: the DOF with the largest residual, and the pose.
     static const char* kNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
     int worst = idx[0];
-    for (int i = 0; i < m; ++i) {
-      const int j = idx[static_cast<std::size_t>(i)];
-      if (std::abs(F(j)) / (j >= 3 && j < 6 ? 100.0 : 1.0) >
-          std::abs(F(worst)) / (worst >= 3 && worst < 6 ? 100.0 : 1.0))
-        worst = j;
-    }
+    for (int j : idx)
+      if (scaled(F, j) > scaled(F, worst)) worst = j;
     const std::string dof = worst < 6 ? kNames[worst] : "tower mode " + std::to_string(worst - 5);
     const RigidMotion pm = FloatingPlatform::unpack(r.q, v0);
     const Vec3 e = euler_from_rotation(pm.orientation) * (180.0 / kPi);
