@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "io/openfast_out.hpp"
+#include "support/cli.hpp"
 #include "support/dtu10mw_reference.hpp"
 #include "support/out_stats.hpp"
 
@@ -123,22 +124,17 @@ TEST(HeavePlateSiteRuns, ParkedRunCompletes) {
 // converges on the Newton step now (docs/coupling.md). Reference: the generator solves the draft for
 // the system's mass plus the lines' vertical pull at rest (design3_platform.yaml), so the moored
 // system floats at the tide, heave +3.5 m; the thrust's moment and the upwind line's extra pull move
-// it by centimetres (< 0.2 m), and it pitches downwind (0-6 deg).
+// it by about a decimetre (< 0.2 m), and it pitches downwind (0-6 deg).
 TEST(HeavePlateSiteRuns, ScreeningEquilibriumOfAThinPlateDesignConverges) {
   if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "Release build only (the sanitizer build runs the equilibrium with a rotor in shorter tests)";
   const fs::path dir = scratch("screen");
   const std::string set = " --set platform.semi.offset_columns.base.diameter=20"
                           " --set platform.semi.offset_columns.base.height_fraction=0.14"
                           " --set 'platform.semi.fairleads={above_keel: 12.2}'";
-  const std::string cmd = std::string(FOWT_CLI) + " linear " + kStudy + "site_screening.yaml -o " + dir.string() + set +
-                          " 2>&1";
-  std::string log;
-  int status = -1;
-  if (FILE* p = ::popen(cmd.c_str(), "r")) {
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, p)) log += buf;
-    status = ::pclose(p);
-  }
+  const fs::path log_file = dir / "linear.log";
+  const int status = fowt::test::run_cli("linear " + kStudy + "site_screening.yaml -o " + dir.string() + set, "",
+                                         log_file.string());
+  const std::string log = fowt::test::slurp(log_file);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
   double heave = NAN, pitch = NAN;
   const auto at = log.find("Equilibrium (calm water");
