@@ -12,18 +12,19 @@
 ///                inertia rho (Cp + Ca_y) W H a_1 e1 + rho (Cp + Ca_z) W H a_2 e2; added mass
 ///                rho Ca_y W H e1 e1^T + rho Ca_z W H e2 e2^T: the reference area of Ca is the
 ///                section area W H for both axes.
-/// Ends (only when submerged): axial drag 1/2 rho Cd_ax A_end |u_ax| u_ax t with A_end the plate
+/// Ends (times their section's wet fraction): axial drag 1/2 rho Cd_ax A_end |u_ax| u_ax t with A_end the plate
 /// area (or the section area without a plate); axial added mass ca_ax rho (2/3) pi R_end^3 t t^T;
 /// Froude-Krylov end pressure Cp p_dyn A_section along the inward normal (+t at end a, -t at end b).
 /// A heave plate is taken as zero-thickness: its lower face (A_plate) and the annulus on its upper
 /// face (A_plate - A_member) see the same pressure, so the net end-pressure area is the member's own
 /// section; the plate itself contributes its axial drag and added mass. Flooded members: no
 /// Froude-Krylov (Cp = 0, no end pressure) and no buoyancy; Ca and drag still act.
-/// Wetting: the axis is cut by the instantaneous surface z = SWL + ramp eta (eta at the member's
-/// waterline point; with the exact field the crossing is refined by Newton-Raphson with a secant
-/// slope on the axis parameter); strips above carry nothing, the strip containing the crossing is
-/// cut to its wet part (its load point moves to the wet part's centre; with the cache, kinematics
-/// are still read at the cache point, the full strip's centre).
+/// Wetting: the instantaneous surface z = SWL + ramp eta (eta at the member's waterline point; with
+/// the exact field the axis crossing is refined by Newton-Raphson with a secant slope on the axis
+/// parameter). A strip carries its wet volume's share of its loads at its wet part's centre
+/// (hydro/strip_wetting.hpp): a vertical member is cut along its axis, a horizontal or inclined one
+/// is wet section by section (partly wet sections near the surface), an end by its section's wet
+/// fraction. With the cache, kinematics are still read at the cache point, the full strip's centre.
 #include "hydro/hull.hpp"
 
 #include <cmath>
@@ -31,6 +32,7 @@
 
 #include "core/error.hpp"
 #include "core/rotation.hpp"
+#include "hydro/strip_wetting.hpp"
 
 namespace fowt::hydro {
 namespace {
@@ -143,6 +145,12 @@ Hull::Hull(HullDefinition def, SeaEnvironment env) : def_(std::move(def)), env_(
     const double tz = m.body.t.z();
     const double s_wl = std::abs(tz) > 1e-12 ? (env_.mean_level_m - m.body.a_m.z()) / tz : -1.0;
     m.waterline_body_m = m.body.a_m + ((s_wl >= 0.0 && s_wl <= L) ? s_wl : 0.5 * L) * m.body.t;
+    // The crossing is refined only where it is well defined: on a member that pierces the SWL at
+    // least 30 deg from the horizontal. On a near-horizontal pontoon or brace the axis's crossing
+    // of a wave runs far along (and off) the member as it tilts by a fraction of a degree, and
+    // the level there jumps as the crossing leaves the member: such members take the elevation
+    // at their waterline point, as with the cache.
+    m.refine_waterline = s_wl >= 0.0 && s_wl <= L && std::abs(tz) >= 0.5;
     const std::size_t n = static_cast<std::size_t>(std::ceil(L / d.strip_length_m - 1e-9));
     m.first_strip = strips_.size();
     m.n_strips = std::max<std::size_t>(1, n);
@@ -174,43 +182,29 @@ MemberGeometry Hull::placed(const MemberData& m, const RigidMotion& pose) const 
   return g;
 }
 
-void Hull::wet_interval(const MemberGeometry& g, double level_m, double& w0, double& w1) {
-  const double tz = g.t.z(), L = g.length_m;
-  if (std::abs(tz) < 1e-12) {
-    w0 = 0.0;
-    w1 = g.a_m.z() < level_m ? L : 0.0;
-    return;
-  }
-  const double s = std::clamp((level_m - g.a_m.z()) / tz, 0.0, L);
-  if (tz > 0.0) {
-    w0 = 0.0;
-    w1 = s;
-  } else {
-    w0 = s;
-    w1 = L;
-  }
-}
-
 Mat6 Hull::added_mass(const RigidMotion& pose, double level_m) const {
   Mat6 A = Mat6::Zero();
   const Mat3 I = Mat3::Identity();
   for (const MemberData& m : members_) {
     const MemberGeometry g = placed(m, pose);
     double w0, w1;
-    wet_interval(g, level_m, w0, w1);
+    possibly_wet_interval(g, level_m, w0, w1);
     if (w1 <= w0) continue;
     const Mat3 unit = g.shape == MemberShape::circular
                           ? Mat3(m.amass1 * (I - g.t * g.t.transpose()))
                           : Mat3(m.amass1 * g.e1 * g.e1.transpose() + m.amass2 * g.e2 * g.e2.transpose());
     for (std::size_t j = m.first_strip; j < m.first_strip + m.n_strips; ++j) {
-      const double lo = std::max(strips_[j].s0, w0), hi = std::min(strips_[j].s1, w1);
-      if (hi <= lo) continue;
-      add_point_mass(A, (hi - lo) * unit, g.a_m + 0.5 * (lo + hi) * g.t - pose.position_m);
+      if (strips_[j].s1 <= w0 || strips_[j].s0 >= w1) continue;
+      const StripWetting w = strip_wetting(g, level_m, strips_[j].s0, strips_[j].s1);
+      if (w.length_m <= 0.0) continue;
+      add_point_mass(A, w.length_m * unit, g.a_m + w.centre_s * g.t - pose.position_m);
     }
     for (int e = 0; e < 2; ++e) {
       const double s = e == 0 ? 0.0 : g.length_m;
-      if (s < w0 || s > w1 || m.end[e].added_mass == 0.0) continue;
-      add_point_mass(A, m.end[e].added_mass * g.t * g.t.transpose(), g.a_m + s * g.t - pose.position_m);
+      if (m.end[e].added_mass == 0.0) continue;
+      const double f = section_wet_fraction(g, level_m, s);
+      if (f <= 0.0) continue;
+      add_point_mass(A, f * m.end[e].added_mass * g.t * g.t.transpose(), g.a_m + s * g.t - pose.position_m);
     }
   }
   return A;
@@ -265,7 +259,7 @@ void Hull::evaluate(double t_s, const RigidMotion& body, const WaveInput& waves,
         const Vec3 p = body.position_m + body.orientation * m.waterline_body_m;
         level += ramp * field->elevation(t_s, p.x(), p.y());
         // Refine the axis/surface crossing: f(s) = z(s) - SWL - ramp eta(x(s), y(s)).
-        if (std::abs(tz) > 1e-3) {
+        if (m.refine_waterline && std::abs(tz) > 1e-3) {
           double s0 = (level - g.a_m.z()) / tz;
           if (s0 >= -g.length_m && s0 <= 2.0 * g.length_m) {
             auto f = [&](double s) {
@@ -288,7 +282,7 @@ void Hull::evaluate(double t_s, const RigidMotion& body, const WaveInput& waves,
       }
     }
     double w0, w1;
-    wet_interval(g, level, w0, w1);
+    possibly_wet_interval(g, level, w0, w1);
 
     if (w1 > w0) {
       const Mat3 unit_am = g.shape == MemberShape::circular
@@ -296,10 +290,11 @@ void Hull::evaluate(double t_s, const RigidMotion& body, const WaveInput& waves,
                                : Mat3(m.amass1 * g.e1 * g.e1.transpose() + m.amass2 * g.e2 * g.e2.transpose());
       Vec3 f_drag = Vec3::Zero(), m_drag = Vec3::Zero(), f_in = Vec3::Zero(), m_in = Vec3::Zero();
       for (std::size_t j = m.first_strip; j < m.first_strip + m.n_strips; ++j) {
-        const double lo = std::max(strips_[j].s0, w0), hi = std::min(strips_[j].s1, w1);
-        if (hi <= lo) continue;
-        const double ds = hi - lo;
-        const PointMotion pm = point_motion(body, m.body.a_m + 0.5 * (lo + hi) * m.body.t);
+        if (strips_[j].s1 <= w0 || strips_[j].s0 >= w1) continue;
+        const StripWetting w = strip_wetting(g, level, strips_[j].s0, strips_[j].s1);
+        if (w.length_m <= 0.0) continue;
+        const double ds = w.length_m;
+        const PointMotion pm = point_motion(body, m.body.a_m + w.centre_s * m.body.t);
         Vec3 uw = Vec3::Zero(), aw = Vec3::Zero();
         if (cache) {
           const FluidKinematics k = cache->kinematics(j, t_s);
@@ -334,9 +329,10 @@ void Hull::evaluate(double t_s, const RigidMotion& body, const WaveInput& waves,
       // Ends.
       for (int e = 0; e < 2; ++e) {
         const double s = e == 0 ? 0.0 : g.length_m;
-        if (s < w0 || s > w1) continue;
         const EndData& ed = m.end[e];
         if (ed.drag_coeff == 0.0 && ed.added_mass == 0.0 && ed.fk_area_m2 == 0.0) continue;
+        const double wet = section_wet_fraction(g, level, s);  // of the end's section
+        if (wet <= 0.0) continue;
         const PointMotion pm = point_motion(body, m.body.a_m + s * m.body.t);
         FluidKinematics k;
         if (cache) {
@@ -348,18 +344,19 @@ void Hull::evaluate(double t_s, const RigidMotion& body, const WaveInput& waves,
         if (current_on) uw += current.velocity(pm.position_m.z(), env_);
         const double uax = (ramp * uw - pm.velocity_ms).dot(g.t);
         const Vec3 r = pm.position_m - body.position_m;
-        const Vec3 fd = (ed.drag_coeff * std::abs(uax) * uax) * g.t;
+        const Vec3 fd = (wet * ed.drag_coeff * std::abs(uax) * uax) * g.t;
         // Froude-Krylov end pressure, plus the diffraction share of the axial added mass (the
         // fluid's acceleration acting on it, as HydroDyn's end loads: AM_End times the fluid
         // acceleration).
-        const Vec3 fi = ((e == 0 ? 1.0 : -1.0) * ed.fk_area_m2 * ramp * k.dynamic_pressure_Pa +
+        const Vec3 fi = wet *
+                        ((e == 0 ? 1.0 : -1.0) * ed.fk_area_m2 * ramp * k.dynamic_pressure_Pa +
                          ed.added_mass * ramp * k.acceleration_ms2.dot(g.t)) *
                         g.t;
         f_drag += fd;
         m_drag += r.cross(fd);
         f_in += fi;
         m_in += r.cross(fi);
-        if (ed.added_mass != 0.0) add_point_mass(out.added_mass, ed.added_mass * g.t * g.t.transpose(), r);
+        if (ed.added_mass != 0.0) add_point_mass(out.added_mass, wet * ed.added_mass * g.t * g.t.transpose(), r);
       }
       ml.drag = {f_drag, m_drag};
       ml.inertia = {f_in, m_in};
@@ -372,17 +369,23 @@ void Hull::evaluate(double t_s, const RigidMotion& body, const WaveInput& waves,
       const SubmergedVolume sv = submerged_volume(g, level);
       const Vec3 f(0.0, 0.0, rho_g * sv.volume_m3);
       ml.buoyancy = {f, (sv.first_moment_m4 - sv.volume_m3 * body.position_m).cross(Vec3(0.0, 0.0, rho_g))};
-      // In a wave the wet volume reaches the local surface z = SWL + eta, but the hydrostatic
-      // pressure is -rho g z (about the SWL), not zero, on the waterplane cut that closes it:
-      // take off what that cap would carry, -rho g eta A_wp on its centroid. Then the buoyancy is
-      // the hydrostatic pressure integrated over the instantaneous wetted surface, and the wave's
-      // pressure comes from the dynamic pressure alone (end pressure and Froude-Krylov inertia),
-      // not twice (rho g V(eta) alone is the long-wave limit of the total pressure).
+      // In a wave the wet volume reaches the local surface z = SWL + eta. rho g V(eta) is the
+      // long-wave limit of the total pressure (hydrostatic plus dynamic) on the wetted surface; the
+      // strip model adds the wave's dynamic pressure itself, along the axis through the end
+      // pressures and normal to it through the Froude-Krylov inertia of the wet strips, so the part
+      // of rho g V(eta) that the end pressures carry again is taken off: the hydrostatic pressure
+      // about the SWL, -rho g eta, on the waterplane cut that closes the wet volume, along the axis,
+      // -rho g eta A_wp t_z t on the cut's centroid. On a vertical member that is the whole cap
+      // (the end pressure at the keel carries the wave's heave force); on a horizontal pontoon or
+      // brace with its sections partly wet it is nothing: the wave's pressure on the wet surface
+      // near the free surface, rho g eta, is what lifts it, and no end pressure carries it.
+      // (Taking the whole cap off there, -rho g eta A_wp vertical, pushed a near-surface pontoon
+      // down by rho g eta L chord under every crest: 2 MN per 70 m pontoon at eta = 2 m.)
       const double eta = level - env_.mean_level_m;
       if (eta != 0.0) {
         const WaterplaneCut wc = waterplane_cut(g, level);
         if (wc.area_m2 > 0.0) {
-          const Vec3 fc(0.0, 0.0, -rho_g * eta * wc.area_m2);
+          const Vec3 fc = (-rho_g * eta * wc.area_m2 * g.t.z()) * g.t;
           ml.buoyancy.force_N += fc;
           ml.buoyancy.moment_Nm += (wc.centroid_m - body.position_m).cross(fc);
         }

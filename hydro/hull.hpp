@@ -113,6 +113,8 @@ class Hull {
     MemberGeometry body;        ///< geometry in the body frame (relative to the reference point)
     std::size_t first_strip = 0, n_strips = 0;
     Vec3 waterline_body_m = Vec3::Zero();  ///< axis point at SWL at the reference pose (or mid-point)
+    /// Exact field: the axis's crossing of the surface refined (a steep member piercing the SWL).
+    bool refine_waterline = false;
     bool maccamy_fuchs = false, flooded = false;
     double drag1 = 0.0, drag2 = 0.0;        ///< 1/2 rho Cd D (per section axis) [kg/m^2]
     double inertia1 = 0.0, inertia2 = 0.0;  ///< rho (Cp + Ca) A [kg/m]
@@ -128,7 +130,6 @@ class Hull {
 
   MemberGeometry placed(const MemberData& m, const RigidMotion& pose) const;
   /// Wet axial interval [w0, w1] of a member below the plane z = level (global geometry g).
-  static void wet_interval(const MemberGeometry& g, double level_m, double& w0, double& w1);
   LinearContribution stiffness_only(const RigidMotion& pose, std::size_t first, std::size_t last) const;
 
   HullDefinition def_;

@@ -1,6 +1,7 @@
 /// \file Hull::drag_axes: the quadratic-drag terms of `evaluate` as point/axis/coefficient triples,
 /// for the linear analysis (stochastic drag linearisation of the frequency domain).
 #include "hydro/hull.hpp"
+#include "hydro/strip_wetting.hpp"
 
 #include <algorithm>
 
@@ -12,21 +13,23 @@ std::vector<DragAxis> Hull::drag_axes(const RigidMotion& pose) const {
   for (const MemberData& m : members_) {
     const MemberGeometry g = placed(m, pose);
     double w0, w1;
-    wet_interval(g, level, w0, w1);
+    possibly_wet_interval(g, level, w0, w1);
     if (w1 <= w0) continue;
     for (std::size_t j = m.first_strip; j < m.first_strip + m.n_strips; ++j) {
-      const double lo = std::max(strips_[j].s0, w0), hi = std::min(strips_[j].s1, w1);
-      if (hi <= lo) continue;
-      const Vec3 p = g.a_m + 0.5 * (lo + hi) * g.t;
+      if (strips_[j].s1 <= w0 || strips_[j].s0 >= w1) continue;
+      const StripWetting w = strip_wetting(g, level, strips_[j].s0, strips_[j].s1);
+      if (w.length_m <= 0.0) continue;
+      const Vec3 p = g.a_m + w.centre_s * g.t;
       // Circular: |u_n| u_n in the normal plane is linearised per section axis (as RAFT and most
       // frequency-domain Morison codes do).
-      if (m.drag1 > 0.0) out.push_back({p, g.e1, m.drag1 * (hi - lo)});
-      if (m.drag2 > 0.0) out.push_back({p, g.e2, m.drag2 * (hi - lo)});
+      if (m.drag1 > 0.0) out.push_back({p, g.e1, m.drag1 * w.length_m});
+      if (m.drag2 > 0.0) out.push_back({p, g.e2, m.drag2 * w.length_m});
     }
     for (int e = 0; e < 2; ++e) {
       const double s = e == 0 ? 0.0 : g.length_m;
-      if (s < w0 || s > w1 || m.end[e].drag_coeff == 0.0) continue;
-      out.push_back({g.a_m + s * g.t, g.t, m.end[e].drag_coeff});
+      if (m.end[e].drag_coeff == 0.0) continue;
+      const double f = section_wet_fraction(g, level, s);
+      if (f > 0.0) out.push_back({g.a_m + s * g.t, g.t, f * m.end[e].drag_coeff});
     }
   }
   return out;
