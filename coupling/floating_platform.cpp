@@ -1,5 +1,7 @@
 #include "coupling/floating_platform.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "core/rotation.hpp"
 
@@ -139,7 +141,8 @@ void FloatingPlatform::evaluate(double t_s, const VecX& q, const VecX& v, MatX& 
   if (hull_) {
     // Calm (static equilibrium, linearisation): no waves, the full current.
     const hydro::WaveInput win = still_water_ ? hydro::WaveInput{} : hydro::WaveInput{&waves_, cache_.get()};
-    hull_->evaluate(t_s, s.body, win, current_, still_water_ ? 1.0 : s.ramp, s.hull);
+    const double lf = static_load_fraction();
+    hull_->evaluate(t_s, s.body, win, current_, still_water_ ? std::sqrt(lf) : s.ramp, s.hull);
     f += to_vector(s.hull.total);
     M.topLeftCorner<6, 6>() += s.hull.added_mass;
   }
@@ -168,6 +171,7 @@ void FloatingPlatform::evaluate(double t_s, const VecX& q, const VecX& v, MatX& 
   // rotor's loads are not; applied in still water too (the static equilibrium feels the mean wind).
   if (windage_) {
     s.windage = windage_->loads(t_s, s.body, windage_wind_.get(), windage_waterline_z_m_);
+    if (static_load_fraction() != 1.0) s.windage = static_load_fraction() * s.windage;
     f += to_vector(s.windage);
   }
   // --- end windage
@@ -180,7 +184,11 @@ void FloatingPlatform::evaluate(double t_s, const VecX& q, const VecX& v, MatX& 
   if (rotor_) {
     const int ip = rotor_pos_index(), iv = rotor_vel_index();
     rotor_->add_mass(R, *tower_, M, 6, iv);
+    const double lf = static_load_fraction();
+    VecX F_without_rotor;
+    if (lf != 1.0) F_without_rotor = F;
     rotor_->add_forces(t_s, s.body, *tower_, q.segment(7, nt), v.segment(6, nt), q(ip), v(iv), F, 6, iv, s.rotor);
+    if (lf != 1.0) F = F_without_rotor + lf * (F - F_without_rotor);
   }
 }
 

@@ -117,6 +117,11 @@ class FloatingPlatform : public SecondOrderSystem {
   /// static equilibrium before a run and the linearisation about it.
   void set_still_water(bool on) { still_water_ = on; }
 
+  /// In still water, the fraction in [0, 1] of the mean environmental loads applied: the rotor's
+  /// aerodynamic loads and the windage times it, the current speed times its square root (so its
+  /// drag about in proportion). The static equilibrium's load continuation; 1 otherwise.
+  void set_static_load_fraction(double f) { static_load_fraction_ = f; }
+
   /// Before the first step of a run at (t0, q, v): models with history take their start (flooding).
   void begin_run(double t0_s, const VecX& q, const VecX& v);
 
@@ -128,6 +133,8 @@ class FloatingPlatform : public SecondOrderSystem {
   LinearContribution linearise(const RigidMotion& pose);
 
  private:
+  double static_load_fraction() const { return still_water_ ? static_load_fraction_ : 1.0; }
+
   structure::RigidBody body_;
   std::shared_ptr<const hydro::Hull> hull_;
   hydro::WaveField waves_;
@@ -149,6 +156,7 @@ class FloatingPlatform : public SecondOrderSystem {
   std::shared_ptr<const aero::WindField> windage_wind_;
   double windage_waterline_z_m_ = 0.0;
   bool still_water_ = false;
+  double static_load_fraction_ = 1.0;
   bool ended_ = false;
   PlatformSnapshot snap_;
 };

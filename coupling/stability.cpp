@@ -138,16 +138,28 @@ bool equilibrium_step(const FloatingPlatform& p, const StabilityCondition& c, Ri
 RigidMotion free_floating_equilibrium(const FloatingPlatform& p, const StabilityCondition& c, RigidMotion start) {
   RigidMotion pose = start;
   if (equilibrium_step(p, c, pose)) return pose;
+  // A tide above the freeboard leaves the hull no waterline at its own z = 0 (columns under water,
+  // no heave stiffness): start again with the hull risen by it, its z = 0 on the still-water level
+  // (as the time-domain run's static equilibrium does).
+  if (const double level = level_of(p); level != 0.0) {
+    start.position_m.z() += level;
+    pose = start;
+    if (equilibrium_step(p, c, pose)) return pose;
+  }
   // Continuation in the amount of water: from the dry hull to the full condition.
   StabilityCondition ci = c;
   pose = start;
   const int n = 16;
   for (int k = 0; k <= n; ++k) {
     ci.water_scale = c.water_scale * k / n;
-    if (!equilibrium_step(p, ci, pose))
-      throw NumericalError("stability: no free-floating equilibrium for the " + c.name + " condition beyond " +
-                           std::to_string(100 * (k - 1) / n) +
-                           " % of its water (the hull capsizes or sinks, or its masses and hull do not match)");
+    if (equilibrium_step(p, ci, pose)) continue;
+    if (k == 0)
+      throw NumericalError("stability: no free-floating equilibrium for the " + c.name +
+                           " condition, not even without its water (the hull capsizes or sinks, or its masses and hull "
+                           "do not match)");
+    throw NumericalError("stability: no free-floating equilibrium for the " + c.name + " condition beyond " +
+                         std::to_string(100 * (k - 1) / n) +
+                         " % of its water (the hull capsizes or sinks, or its masses and hull do not match)");
   }
   return pose;
 }
@@ -195,7 +207,7 @@ GzCurve gz_curve(const FloatingPlatform& p, const StabilityCondition& c, double 
   const int n = std::max(1, static_cast<int>(std::lround(o.heel_max_rad / o.heel_step_rad)));
   std::vector<GzPoint> up, down;
   for (int side : {+1, -1}) {
-    VecN<2> x(0.0, 0.0);
+    VecN<2> x(level, 0.0);  // from the hull's z = 0 on the still-water level (a tide raises it)
     for (int i = side > 0 ? 0 : 1; i <= n; ++i) {
       const double phi = side * o.heel_max_rad * i / n;
       GzPoint pt;

@@ -1,5 +1,6 @@
 #include "coupling/static_equilibrium.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -35,29 +36,44 @@ VecX rest_forces(FloatingPlatform& p, const VecX& q, const VecX& v, MatX& M) {
   return Fsum;
 }
 
-}  // namespace
+// |F_j| with moments in N m / 100 m.
+double scaled(const VecX& F, int j) { return std::abs(F(j)) / (j >= 3 && j < 6 ? 100.0 : 1.0); }
 
-EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const VecX& v0, int max_iterations) {
-  p.set_still_water(true);
-  const std::vector<int> idx = equilibrium_dofs(p);
+double scaled_norm(const VecX& F, const std::vector<int>& idx) {
+  double x = 0.0;
+  for (int j : idx) x = std::max(x, scaled(F, j));
+  return x;
+}
+
+// The platform's pose in words, for messages.
+std::string pose_text(const VecX& q, const VecX& v) {
+  const RigidMotion pm = FloatingPlatform::unpack(q, v);
+  const Vec3 e = euler_from_rotation(pm.orientation) * (180.0 / kPi);
+  char pose[160];
+  std::snprintf(pose, sizeof pose, "surge %.3f m, sway %.3f m, heave %.3f m, roll %.3f, pitch %.3f, yaw %.3f deg",
+                pm.position_m.x(), pm.position_m.y(), pm.position_m.z(), e.x(), e.y(), e.z());
+  return pose;
+}
+
+// The angle [rad] of the rotation between the platform orientations of q and q0.
+double turn_between(const VecX& q, const VecX& q0, const VecX& v) {
+  const Mat3 R = FloatingPlatform::unpack(q, v).orientation, R0 = FloatingPlatform::unpack(q0, v).orientation;
+  return vector_from_rotation(R * R0.transpose()).norm();
+}
+
+struct NewtonOutcome {
+  bool converged = false;
+  std::string why;  ///< when not converged
+};
+
+// Newton iterations K dq = F on the free DOFs from r.q at the platform's present load fraction.
+NewtonOutcome newton(FloatingPlatform& p, const std::vector<int>& idx, const VecX& v0, int max_iterations,
+                     EquilibriumResult& r) {
   const int m = static_cast<int>(idx.size());
-  EquilibriumResult r;
-  r.q = q0;
-  if (m == 0) {
-    p.set_still_water(false);
-    return r;
-  }
   MatX M, C, K;
   VecX dq_full = VecX::Zero(p.n_vel()), q_try;
-  // |F_j| with moments in N m / 100 m, and the largest of it over the free DOFs.
-  auto scaled = [](const VecX& F, int j) { return std::abs(F(j)) / (j >= 3 && j < 6 ? 100.0 : 1.0); };
-  auto norm = [&](const VecX& F) {
-    double x = 0.0;
-    for (int i = 0; i < m; ++i) x = std::max(x, scaled(F, idx[static_cast<std::size_t>(i)]));
-    return x;
-  };
   VecX F = rest_forces(p, r.q, v0, M);
-  double res = norm(F);
+  double res = scaled_norm(F, idx);
   // Converged at 1 N (and 100 N m): far below any load that moves a platform or a tower; or when the
   // Newton step itself is below 1 mm in translation, 1e-4 rad (0.006 deg) in rotation and 0.1 mm of
   // tower modal amplitude: the loads of an operating rotor (iterated BEM, averaged over three
@@ -70,8 +86,8 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
     }
     return true;
   };
-  bool step_converged = false;
-  for (r.iterations = 0; r.iterations < max_iterations && res > 1.0 && !step_converged; ++r.iterations) {
+  int it = 0;
+  for (; it < max_iterations && res > 1.0; ++it) {
     p.tangent(0.0, r.q, v0, C, K);
     MatX Kr(m, m);
     VecX Fr(m);
@@ -88,10 +104,9 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
       for (int i = 0; i < m; ++i) dq_full(idx[static_cast<std::size_t>(i)]) = d(i);
       p.increment_pos(q_try, r.q, dq_full);
       r.q = q_try;
-      F = rest_forces(p, r.q, v0, M);
-      res = norm(F);
-      step_converged = true;
-      break;
+      r.residual = scaled_norm(rest_forces(p, r.q, v0, M), idx);
+      r.iterations += it + 1;
+      return {true, {}};
     }
     // Backtracking: the first of the steps 1, 1/2, 1/4, ... that cuts the residual by a tenth; else
     // the one that reduced it most (Newton overshooting a kink of the loads, e.g. a pontoon on the
@@ -105,7 +120,7 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
       for (int i = 0; i < m; ++i) dq_full(idx[static_cast<std::size_t>(i)]) = step * d(i);
       p.increment_pos(q_try, r.q, dq_full);
       const VecX F_try = rest_forces(p, q_try, v0, M);
-      const double res_try = norm(F_try);
+      const double res_try = scaled_norm(F_try, idx);
       if (res_try < 0.9 * res) {
         r.q = q_try;
         F = F_try;
@@ -123,23 +138,91 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
       res = res_best;
     }
   }
-  p.set_still_water(false);
+  r.iterations += it;
   r.residual = res;
-  if (res > 1.0 && !step_converged) {
-    // Where it is stuck: the DOF with the largest residual, and the pose.
-    static const char* kNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-    int worst = idx[0];
-    for (int j : idx)
-      if (scaled(F, j) > scaled(F, worst)) worst = j;
-    const std::string dof = worst < 6 ? kNames[worst] : "tower mode " + std::to_string(worst - 5);
-    const RigidMotion pm = FloatingPlatform::unpack(r.q, v0);
-    const Vec3 e = euler_from_rotation(pm.orientation) * (180.0 / kPi);
-    char pose[160];
-    std::snprintf(pose, sizeof pose, "surge %.3f m, sway %.3f m, heave %.3f m, roll %.3f, pitch %.3f, yaw %.3f deg",
-                  pm.position_m.x(), pm.position_m.y(), pm.position_m.z(), e.x(), e.y(), e.z());
-    throw NumericalError("static equilibrium did not converge in " + std::to_string(max_iterations) +
-                         " iterations (residual " + std::to_string(res) + " N, largest in " + dof +
-                         (worst >= 3 && worst < 6 ? " [N m / 100 m]" : "") + ", at " + pose + ")");
+  if (res <= 1.0) return {true, {}};
+  // Where it is stuck: the DOF with the largest residual, and the pose.
+  static const char* kNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  int worst = idx[0];
+  for (int j : idx)
+    if (scaled(F, j) > scaled(F, worst)) worst = j;
+  const std::string dof = worst < 6 ? kNames[worst] : "tower mode " + std::to_string(worst - 5);
+  return {false, "did not converge in " + std::to_string(max_iterations) + " iterations (residual " +
+                     std::to_string(res) + " N, largest in " + dof + (worst >= 3 && worst < 6 ? " [N m / 100 m]" : "") +
+                     ", at " + pose_text(r.q, v0) + ")"};
+}
+
+// Load continuation: at most this rotation of the platform per load increment, and the smallest
+// increment tried before giving up.
+constexpr double kMaxTurnPerIncrement_rad = 3.0 * kPi / 180.0;
+constexpr double kMinLoadIncrement = 1.0 / 32.0;
+// An increment starts near its solution: Newton takes a handful of iterations there, or wanders.
+constexpr int kIncrementIterations = 8;
+
+}  // namespace
+
+EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const VecX& v0, int max_iterations) {
+  const std::vector<int> idx = equilibrium_dofs(p);
+  EquilibriumResult r;
+  r.q = q0;
+  if (idx.empty()) return r;
+  p.set_still_water(true);
+  struct Restore {  // the platform leaves in its running state whatever happens
+    FloatingPlatform& p;
+    ~Restore() {
+      p.set_static_load_fraction(1.0);
+      p.set_still_water(false);
+    }
+  } restore{p};
+
+  // Are there mean environmental loads (rotor, windage, current) at all? Without, one Newton solve.
+  MatX M;
+  p.set_static_load_fraction(0.0);
+  const VecX F0 = rest_forces(p, q0, v0, M);
+  p.set_static_load_fraction(1.0);
+  const VecX F1 = rest_forces(p, q0, v0, M);
+  if (scaled_norm(F1 - F0, idx) <= 1.0) {
+    const NewtonOutcome o = newton(p, idx, v0, max_iterations, r);
+    if (!o.converged) throw NumericalError("static equilibrium " + o.why);
+    return r;
+  }
+
+  // Load continuation: the equilibrium without the environmental loads first, then the loads added
+  // in increments, each solve starting from the last equilibrium, an increment halved when its solve
+  // fails or turns the platform by more than 3 deg. It follows the loaded equilibrium from the
+  // unloaded one: a full-load Newton step from the unloaded pose can land on another root of the
+  // hydrostatics (a hull with little freeboard, pitched by the thrust past a column top, swings to
+  // an upwind pose with that column under water), and where the loads have no equilibrium (the
+  // thrust pitches a column top to the waterline and the waterplane collapses) it says how much of
+  // them the platform carries.
+  p.set_static_load_fraction(0.0);
+  NewtonOutcome o = newton(p, idx, v0, max_iterations, r);
+  if (!o.converged) throw NumericalError("static equilibrium without the wind, rotor and current loads " + o.why);
+  double done = 0.0, increment = 1.0;
+  while (done < 1.0) {
+    const double target = std::min(1.0, done + increment);
+    EquilibriumResult trial = r;
+    p.set_static_load_fraction(target);
+    o = newton(p, idx, v0, std::min(max_iterations, kIncrementIterations), trial);
+    const double turn = turn_between(trial.q, r.q, v0);
+    if (o.converged && turn <= kMaxTurnPerIncrement_rad) {
+      r = trial;
+      done = target;
+      increment = std::min(1.0, 2.0 * increment);
+      continue;
+    }
+    r.iterations = trial.iterations;
+    increment *= 0.5;
+    if (increment < kMinLoadIncrement) {
+      char pct[64];
+      std::snprintf(pct, sizeof pct, "%.0f %%", 100.0 * done);
+      throw NumericalError(
+          "static equilibrium: not found under the full mean wind, rotor and current loads; from the unloaded pose, "
+          "the last found carries " +
+          std::string(pct) + " of them, at " + pose_text(r.q, v0) + "; beyond it the solve " +
+          (o.converged ? "turns the platform by " + std::to_string(turn * 180.0 / kPi) + " deg (another root)"
+                       : o.why));
+    }
   }
   return r;
 }

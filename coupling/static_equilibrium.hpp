@@ -7,18 +7,23 @@
 /// a few azimuths. Converged when the largest residual is below 1 N (moments: 100 N m), or when the
 /// Newton step is below 1 mm, 1e-4 rad and 0.1 mm of tower modal amplitude (an operating rotor's
 /// loads carry a small iteration noise no position cancels).
+/// With mean environmental loads (rotor, windage, current) it continues in the load: the
+/// equilibrium without them first, then the loads added in increments of at most 3 deg of platform
+/// rotation each, so that the loaded equilibrium is the one reached from the unloaded pose
+/// (docs/coupling.md).
 #include "coupling/floating_platform.hpp"
 
 namespace fowt::coupling {
 
 struct EquilibriumResult {
   VecX q;                  ///< equilibrium position vector (rotor azimuth as given)
-  int iterations = 0;
+  int iterations = 0;      ///< Newton iterations, all solves of the continuation
   double residual = 0.0;   ///< largest |F| over the free DOFs at the end, scaled (N, N m)
 };
 
 /// Starts from q0 with velocities v0 (only the rotor speed may be non-zero). Throws NumericalError
-/// if it does not converge in `max_iterations`.
+/// if a solve does not converge in `max_iterations`, or if the full loads have no equilibrium on the
+/// branch from the unloaded one (the message says how much of them the last equilibrium carries).
 EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const VecX& v0, int max_iterations = 50);
 
 }  // namespace fowt::coupling

@@ -117,6 +117,108 @@ TEST(HeavePlateSiteRuns, ParkedRunCompletes) {
   EXPECT_LT(std::abs(fowt::test::mean_after(t, "PtfmPitch", 30.0)), 1.0);
 }
 
+// Design 3 parked at the site (JONSWAP Hs 5 m, Tp 10.5 s): its upper pontoons (1.6 m, axis 1.8 m
+// above the SWL) are awash on most crests. Hydro's strip model once switched a horizontal member's
+// whole added mass and drag on and off as the surface crossed its axis, and took the waterline
+// cap's -rho g eta A_wp off its buoyancy as on a column (2 MN down per 70 m pontoon under a 2 m
+// crest): a 1 mm change of the start grew by a factor of ten every 20 s, to half a metre of heave
+// and a degree of pitch by 150 s (and the same hull in a 4 m regular wave stopped with a Newton
+// failure). A damped system driven by the same wave forgets its start (the free response decays;
+// e.g. Meirovitch, Elements of Vibration Analysis, ch. 3): a 1 mm heave offset at the start is
+// smaller still after 100 s (it is 4e-4 m now; it was 3e-2 m and 3e-2 deg of pitch then).
+TEST(HeavePlateSiteRuns, ParkedRunForgetsItsStart) {
+  if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "long runs: Release build only (tests/hydro/near_surface_member_test.cpp covers the code)";
+  const fs::path dir = scratch("forget");
+  const std::string base = "run " + kStudy + "design3_parked.yaml --quiet --set simulation.t_end=110";
+  ASSERT_EQ(run(base + " -o " + (dir / "a").string()), 0);
+  ASSERT_EQ(run(base + " -o " + (dir / "b").string() + " --set simulation.initial.heave=0.001"), 0);
+  const auto a = fowt::io::read_openfast_out((dir / "a" / "design3_parked.out").string());
+  const auto b = fowt::io::read_openfast_out((dir / "b" / "design3_parked.out").string());
+  ASSERT_GT(a.columns[0].back(), 109.9);
+  ASSERT_EQ(a.columns[0].size(), b.columns[0].size());
+  const auto& t = a.columns[0];
+  const auto& ha = a.columns[static_cast<std::size_t>(a.index("PtfmHeave"))];
+  const auto& hb = b.columns[static_cast<std::size_t>(b.index("PtfmHeave"))];
+  const auto& pa = a.columns[static_cast<std::size_t>(a.index("PtfmPitch"))];
+  const auto& pb = b.columns[static_cast<std::size_t>(b.index("PtfmPitch"))];
+  double dh = 0.0, dp = 0.0, range = 0.0, lo = 1e9;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= 100.0) {
+      dh = std::max(dh, std::abs(ha[k] - hb[k]));
+      dp = std::max(dp, std::abs(pa[k] - pb[k]));
+      lo = std::min(lo, ha[k]);
+      range = std::max(range, ha[k] - lo);
+    }
+  EXPECT_GT(range, 0.1);  // the sea does move it
+  EXPECT_LT(dh, 1e-3);    // [m] the start offset has not grown
+  EXPECT_LT(dp, 1e-2);    // [deg]
+  fs::remove_all(dir);
+}
+
+// `fowtsim stability` of a platform in a tide (design 5 at the site, +3.5 m; its columns stand only
+// 1.49 m above the water): a free-floating hull's hydrostatics do not depend on where the still-water
+// level is (translation invariance of the hydrostatic pressure -rho g (z - level)), so its stability
+// table is the one at mean sea level. The solver once
+// started at the hull's z = 0 under the tide, found no waterline there and reported no equilibrium.
+TEST(HeavePlateSiteRuns, StabilityInATideIsTheStabilityAtMeanSeaLevel) {
+  const fs::path dir = scratch("tide");
+  std::vector<std::vector<std::string>> rows[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = dir / std::to_string(k);
+    const std::string set = k == 0 ? " --set 'environment={water_depth: 200, mean_water_level: 0}'" : "";
+    ASSERT_EQ(run("stability " + kStudy + "design5_parked.yaml -o " + out.string() + set), 0);
+    std::ifstream f(out / "design5_parked_stability.csv");
+    for (std::string line; std::getline(f, line);) {
+      if (line.empty() || line[0] == '#' || line.rfind("condition", 0) == 0) continue;
+      std::vector<std::string> r;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) r.push_back(c);
+      rows[k].push_back(r);
+    }
+  }
+  ASSERT_EQ(rows[0].size(), 2u);
+  ASSERT_EQ(rows[1].size(), rows[0].size());
+  for (std::size_t i = 0; i < rows[0].size(); ++i)
+    for (int col : {2, 3, 8}) {  // displacement, GM, vanishing angle
+      const double a = std::stod(rows[0][i][static_cast<std::size_t>(col)]);
+      EXPECT_NEAR(std::stod(rows[1][i][static_cast<std::size_t>(col)]), a, 1e-4 * std::abs(a)) << i << " " << col;
+    }
+  fs::remove_all(dir);
+}
+
+// The static equilibrium's load continuation (coupling/static_equilibrium.cpp) on the two designs
+// of the grid whose operating equilibrium Newton once missed. The thrust's moment pitches a moored
+// semi downwind (+x here), so a physical operating equilibrium has pitch >= 0; where the column tops
+// reach the waterline first, the platform carries only part of the thrust and the run must say so.
+// 24 m x 6 %: a full-load Newton step from the unloaded pose once landed on an upwind root at
+// -12.8 deg with a column top under water. Design 5 (1.49 m freeboard): Newton wandered for 50
+// iterations and stopped with a residual of 897 kN "in heave". Now both say how much of the loads
+// the platform carries on the branch from the unloaded pose, at a downwind pitch.
+TEST(HeavePlateSiteRuns, LowFreeboardDesignsReportTheLoadTheyCarry) {
+  if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "Release build only (the sanitizer build runs the equilibrium with a rotor in shorter tests)";
+  const fs::path dir = scratch("carry");
+  const std::string designs[2] = {
+      "linear " + kStudy + "site_screening.yaml --set platform.semi.offset_columns.base.diameter=24"
+          " --set platform.semi.offset_columns.base.height_fraction=0.06 --set 'platform.semi.fairleads={above_keel: 12.2}'",
+      "run " + kStudy + "design5_operational.yaml --set simulation.t_end=1"};
+  for (int k = 0; k < 2; ++k) {
+    const fs::path log_file = dir / ("log" + std::to_string(k));
+    const int status = fowt::test::run_cli(designs[k] + " -o " + dir.string(), "", log_file.string());
+    const std::string log = fowt::test::slurp(log_file);
+    ASSERT_TRUE(WIFEXITED(status)) << log;
+    EXPECT_EQ(WEXITSTATUS(status), 3) << log;  // a numerical failure, with its message
+    const auto at = log.find("the last found carries ");
+    ASSERT_NE(at, std::string::npos) << log;
+    double percent = NAN, pitch = NAN;
+    std::sscanf(log.c_str() + at, "the last found carries %lf", &percent);
+    std::sscanf(log.c_str() + log.find("pitch", at), "pitch %lf", &pitch);
+    EXPECT_GT(percent, 0.0) << log;
+    EXPECT_LT(percent, 100.0) << log;
+    EXPECT_GE(pitch, 0.0) << log;  // downwind, on the branch from the unloaded pose
+  }
+  fs::remove_all(dir);
+}
+
 // The grid study's base (site_screening.yaml: design 3 with the DTU 10 MW operating at the site) with
 // a thinner, smaller heave plate (20 m x 14 % of h), the fairleads fixed to the structure as the grid
 // study has them. The operating rotor's loads (iterated BEM, averaged over azimuths) carry a noise of
