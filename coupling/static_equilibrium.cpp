@@ -63,7 +63,8 @@ double turn_between(const VecX& q, const VecX& q0, const VecX& v) {
 
 struct NewtonOutcome {
   bool converged = false;
-  std::string why;  ///< when not converged
+  double initial_residual = 0.0;  ///< scaled, at the start pose
+  std::string why;                ///< when not converged
 };
 
 // Newton iterations K dq = F on the free DOFs from r.q at the platform's present load fraction.
@@ -74,6 +75,7 @@ NewtonOutcome newton(FloatingPlatform& p, const std::vector<int>& idx, const Vec
   VecX dq_full = VecX::Zero(p.n_vel()), q_try;
   VecX F = rest_forces(p, r.q, v0, M);
   double res = scaled_norm(F, idx);
+  const double res0 = res;
   // Converged at 1 N (and 100 N m): far below any load that moves a platform or a tower; or when the
   // Newton step itself is below 1 mm in translation, 1e-4 rad (0.006 deg) in rotation and 0.1 mm of
   // tower modal amplitude: the loads of an operating rotor (iterated BEM, averaged over three
@@ -106,7 +108,7 @@ NewtonOutcome newton(FloatingPlatform& p, const std::vector<int>& idx, const Vec
       r.q = q_try;
       r.residual = scaled_norm(rest_forces(p, r.q, v0, M), idx);
       r.iterations += it + 1;
-      return {true, {}};
+      return {true, res0, {}};
     }
     // Backtracking: the first of the steps 1, 1/2, 1/4, ... that cuts the residual by a tenth; else
     // the one that reduced it most (Newton overshooting a kink of the loads, e.g. a pontoon on the
@@ -140,14 +142,14 @@ NewtonOutcome newton(FloatingPlatform& p, const std::vector<int>& idx, const Vec
   }
   r.iterations += it;
   r.residual = res;
-  if (res <= 1.0) return {true, {}};
+  if (res <= 1.0) return {true, res0, {}};
   // Where it is stuck: the DOF with the largest residual, and the pose.
   static const char* kNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   int worst = idx[0];
   for (int j : idx)
     if (scaled(F, j) > scaled(F, worst)) worst = j;
   const std::string dof = worst < 6 ? kNames[worst] : "tower mode " + std::to_string(worst - 5);
-  return {false, "did not converge in " + std::to_string(max_iterations) + " iterations (residual " +
+  return {false, res0, "did not converge in " + std::to_string(max_iterations) + " iterations (residual " +
                      std::to_string(res) + " N, largest in " + dof + (worst >= 3 && worst < 6 ? " [N m / 100 m]" : "") +
                      ", at " + pose_text(r.q, v0) + ")"};
 }
@@ -156,8 +158,12 @@ NewtonOutcome newton(FloatingPlatform& p, const std::vector<int>& idx, const Vec
 // increment tried before giving up.
 constexpr double kMaxTurnPerIncrement_rad = 3.0 * kPi / 180.0;
 constexpr double kMinLoadIncrement = 1.0 / 32.0;
-// An increment starts near its solution: Newton takes a handful of iterations there, or wanders.
+// An intermediate increment is a stepping stone: a few iterations that cut its residual a
+// hundredfold put the next one on the branch (the full loads are then solved to convergence).
 constexpr int kIncrementIterations = 8;
+constexpr double kIncrementReduction = 1e-2;
+// The full loads from a stepping stone: converged, in at most this many iterations.
+constexpr int kLastIncrementIterations = 25;
 
 }  // namespace
 
@@ -201,11 +207,13 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
   double done = 0.0, increment = 1.0;
   while (done < 1.0) {
     const double target = std::min(1.0, done + increment);
+    const bool last = target >= 1.0;
     EquilibriumResult trial = r;
     p.set_static_load_fraction(target);
-    o = newton(p, idx, v0, std::min(max_iterations, kIncrementIterations), trial);
+    o = newton(p, idx, v0, std::min(max_iterations, last ? kLastIncrementIterations : kIncrementIterations), trial);
     const double turn = turn_between(trial.q, r.q, v0);
-    if (o.converged && turn <= kMaxTurnPerIncrement_rad) {
+    const bool near = o.converged || (!last && trial.residual <= kIncrementReduction * o.initial_residual);
+    if (near && turn <= kMaxTurnPerIncrement_rad) {
       r = trial;
       done = target;
       increment = std::min(1.0, 2.0 * increment);
@@ -220,7 +228,7 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
           "static equilibrium: not found under the full mean wind, rotor and current loads; from the unloaded pose, "
           "the last found carries " +
           std::string(pct) + " of them, at " + pose_text(r.q, v0) + "; beyond it the solve " +
-          (o.converged ? "turns the platform by " + std::to_string(turn * 180.0 / kPi) + " deg (another root)"
+          (near ? "turns the platform by " + std::to_string(turn * 180.0 / kPi) + " deg (another root)"
                        : o.why));
     }
   }
