@@ -152,11 +152,20 @@ SubmergedVolume submerged_volume(const MemberGeometry& g, double level_m) {
     const double pa = phi_of(lo), pb = phi_of(hi);
     const double mid = 0.5 * (pa + pb), half = 0.5 * (pb - pa);
     const auto& q = gl12();
+    // The section at phi, as cut_section gives it (the segment angle known here, no acos): area
+    // R^2 (phi - sin phi cos phi), first moment -(2/3) (R sin phi)^3 / sn along the section's
+    // upward direction ns = z - t_z t.
+    const double R = g.radius_m;
+    const Vec3 ns = Vec3::UnitZ() - tz * g.t;
+    const Vec3 moment_dir = (-2.0 / 3.0) * R * R * R / (rs / R) * ns;  // rs / R = sn
     for (int i = 0; i < 12; ++i) {
       const double phi = mid + half * q.x[i];
-      const double s = (level_m - az + rs * std::cos(phi)) / tz;
-      const double dsdphi = -rs * std::sin(phi) / tz;
-      add_slice(g, s, h_of(s), q.w[i] * half * dsdphi, out);
+      const double c = std::cos(phi), sp = std::sin(phi);
+      const double s = (level_m - az + rs * c) / tz;
+      const double w = q.w[i] * half * (-rs * sp / tz);
+      const double area = R * R * (phi - sp * c);
+      out.volume_m3 += w * area;
+      out.first_moment_m4 += w * (area * (g.a_m + s * g.t) + (sp * sp * sp) * moment_dir);
     }
     return out;
   }
