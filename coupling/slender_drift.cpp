@@ -18,13 +18,25 @@ std::vector<double> distinct_headings(const std::vector<hydro::WaveComponent>& c
   return h;
 }
 
-hydro::DriftCoefficients slender_body_drift(const SystemDefinition& def, const std::vector<double>& headings_rad) {
+hydro::SlenderTermSet slender_terms(const hydro::SlenderDriftOptions& o, bool exact_kinematics) {
+  if (!o.strip_model_terms) return o.terms;
+  hydro::SlenderTermSet t;
+  for (hydro::SlenderTerm carried : {hydro::SlenderTerm::relative_elevation, hydro::SlenderTerm::waterline_wedge,
+                                     hydro::SlenderTerm::load_rotation})
+    t.on[static_cast<std::size_t>(carried)] = false;
+  if (exact_kinematics) t.on[static_cast<std::size_t>(hydro::SlenderTerm::motion_gradient)] = false;
+  return t;
+}
+
+hydro::DriftCoefficients slender_body_drift(const SystemDefinition& def, const std::vector<double>& headings_rad,
+                                            bool exact_kinematics) {
   const hydro::SlenderDriftOptions& o = *def.slender_drift;
+  const hydro::SlenderTermSet terms = slender_terms(o, exact_kinematics);
   hydro::DriftCoefficients c;
   c.source = "platform.wave_drift (slender body)";
   if (!o.body_motion) {
     const hydro::SlenderBodyDrift sb(def.hull, def.sea);
-    for (double h : headings_rad) c.headings.push_back(sb.coefficients(h, o.omega_rads, {}, o.terms));
+    for (double h : headings_rad) c.headings.push_back(sb.coefficients(h, o.omega_rads, {}, terms));
     return c;
   }
   // The linear model of `fowtsim linear`, without the drift itself (no waves there anyway).
@@ -49,7 +61,7 @@ hydro::DriftCoefficients slender_body_drift(const SystemDefinition& def, const s
         if (const int k = s.model.platform_index(d); k >= 0) r(d) = X(k);
       rao.push_back(r);
     }
-    c.headings.push_back(sb.coefficients(h, o.omega_rads, rao, o.terms));
+    c.headings.push_back(sb.coefficients(h, o.omega_rads, rao, terms));
   }
   return c;
 }

@@ -12,9 +12,16 @@
 
 namespace fowt::coupling {
 
+/// The terms to sum: those `terms:` names, or, without it, those the time-domain strip model
+/// (hydro/hull.cpp) does not carry already on its instantaneous wetted geometry: all but
+/// relative_elevation, waterline_wedge and load_rotation, and, with `exact_kinematics` (the field
+/// summed at the strips' displaced positions), motion_gradient (docs/second_order.md).
+hydro::SlenderTermSet slender_terms(const hydro::SlenderDriftOptions& o, bool exact_kinematics);
+
 /// Coefficients for each of `headings_rad` (wave travel directions) on def.slender_drift's
-/// frequencies. `def.slender_drift` must be set.
-hydro::DriftCoefficients slender_body_drift(const SystemDefinition& def, const std::vector<double>& headings_rad);
+/// frequencies, of slender_terms(*def.slender_drift, exact_kinematics). `def.slender_drift` must be set.
+hydro::DriftCoefficients slender_body_drift(const SystemDefinition& def, const std::vector<double>& headings_rad,
+                                            bool exact_kinematics);
 
 /// The distinct directions of a sea's components (within 1e-9 rad), in first-seen order.
 std::vector<double> distinct_headings(const std::vector<hydro::WaveComponent>& components);

@@ -34,7 +34,8 @@ std::unique_ptr<FloatingPlatform> build_platform(const SystemDefinition& def, hy
   std::optional<hydro::DriftCoefficients> slender;
   if (def.slender_drift && !def.wave_drift && !def.wave_drift_qtf)
     slender = p->waves().components().empty() ? hydro::DriftCoefficients{}
-                                              : slender_body_drift(def, distinct_headings(p->waves().components()));
+                                              : slender_body_drift(def, distinct_headings(p->waves().components()),
+                                                                   p->wave_cache() == nullptr);
   const hydro::DriftCoefficients* drift = def.wave_drift ? &*def.wave_drift : slender ? &*slender : nullptr;
   if (drift || def.wave_drift_qtf) {  // tabulated over the run for this sea (zero in still water)
     double wmax = 0.0;

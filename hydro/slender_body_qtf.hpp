@@ -92,7 +92,10 @@ struct SlenderTermSet {
 struct SlenderDriftOptions {
   std::vector<double> omega_rads;  ///< tabulated frequencies, ascending, > 0
   bool body_motion = true;         ///< with the first-order motion RAOs of the linear model; false: fixed body
-  SlenderTermSet terms;
+  SlenderTermSet terms;            ///< when `strip_model_terms` is false
+  /// No `terms:` given: only what the time-domain strip model does not already carry (coupling/
+  /// slender_drift.hpp), which depends on whether its wave kinematics are cached or exact.
+  bool strip_model_terms = true;
 };
 
 /// Mean second-order load of each term [N/m^2, N m/m^2 per unit wave amplitude squared].

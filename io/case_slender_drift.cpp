@@ -4,7 +4,7 @@
 ///     source: slender_body
 ///     frequencies_hz: {min: 0.03, max: 0.3, n: 60}   # or a list [f1, f2, ...], ascending
 ///     motions: true                                  # first-order RAOs of the linear model; false: fixed
-///     terms: [convective, axial_divergence, ...]     # default: all
+///     terms: [convective, axial_divergence, ...]     # or all; default: those the strip model lacks
 #include <string>
 
 #include "io/case_sections.hpp"
@@ -42,10 +42,15 @@ void read_slender_drift(const Node& n, coupling::SystemDefinition& sys) {
       for (long i = 0; i < k; ++i) o.omega_rads.push_back(2.0 * kPi * (lo + (hi - lo) * i / (k - 1.0)));
   }
   o.body_motion = n.boolean("motions", true);
-  if (n.has("terms")) {
+  if (n.has("terms") && n.raw()["terms"].IsScalar()) {
+    n.choice("terms", {"all"}, "all");  // every term, as a panel code's QTF (e.g. to compare with one)
+    o.strip_model_terms = false;
+  } else if (n.has("terms")) {
+    o.strip_model_terms = false;
     o.terms.on.fill(false);
     const std::vector<std::string> names = n.texts("terms");
-    if (names.empty()) n.error_at("terms", "expected at least one term (or leave the key out for all)");
+    if (names.empty())
+      n.error_at("terms", "expected at least one term (or `all`, or leave the key out for those the strip model lacks)");
     for (const std::string& s : names) {
       hydro::SlenderTerm t;
       if (hydro::slender_term_from_name(s, t)) {

@@ -4,8 +4,10 @@ title: OC4 DeepCwind semi (flexible tower, parked rigid RNA), JONSWAP Hs 6 m Tp 
 # expressions of strip theory on the hull's own members (Rainey 1989/1995; docs/second_order.md),
 # for the sea's heading (0), with the platform's first-order motion from the linear model of
 # `fowtsim linear` (drag linearised for this sea), and Newman's approximation for the slowly
-# varying part (docs/case_format.md, platform.wave_drift). What to look at: HydroDriftFxi against
-# irregular_jonswap_drift.yaml's (WAMIT QTF). The members here have no MacCamy-Fuchs correction, so
+# varying part (docs/case_format.md, platform.wave_drift). By default the drift adds only the terms
+# the time-domain strip model lacks (its own wetted-length, wedge and rotation terms are in the hull
+# loads already); `terms: all` gives the QTF-like total, to compare HydroDriftFxi with
+# irregular_jonswap_drift.yaml's (WAMIT QTF). What to look at: PtfmSurge, HydroDriftFxi. The members here have no MacCamy-Fuchs correction, so
 # the columns' diffraction drift (WAMIT: 1-10 rho g m^2/m^2 at 5-9 s) is absent: strip theory
 # without diffraction gives 0.01-0.05 rho g in that band, and the slow drift comes from the
 # motions near the heave and pitch resonances (README, "Slow drift"). `maccamy_fuchs: true` on the

@@ -39,7 +39,7 @@ io::LoadedCase oc4_case(const fs::path& dir, const std::string& frequencies) {
   std::ofstream(dir / "oc4.yaml") << "fowtsim: 1\n"
                                      "environment: {water_depth: 200, waves: [{type: jonswap, hs: 6, tp: 10, cutoff_hz: [0.03, 0.35]}]}\n"
                                      "platform: {file: " << (kOc4 / "oc4_platform.yaml").string()
-                                  << ", wave_drift: {source: slender_body, frequencies_hz: " << frequencies << "}}\n"
+                                  << ", wave_drift: {source: slender_body, terms: all, frequencies_hz: " << frequencies << "}}\n"
                                      "tower: " << (kOc4 / "../../turbines/nrel5mw/tower_oc4.yaml").string() << "\n"
                                      "mooring: " << (kOc4 / "oc4_mooring.yaml").string() << "\n"
                                      "simulation: {dt: 0.05, t_end: 10}\n";
@@ -57,13 +57,13 @@ TEST(SlenderDriftCase, Oc4MeanSurgeDriftAgainstWamit) {
   coupling::SystemDefinition sys = oc4_case(dir, freqs).system;
   const double rhog = sys.sea.density_kgm3 * sys.sea.gravity_ms2;
   // (a) The case's hull (plain Morison members, as the time domain).
-  const hydro::DriftCoefficients plain = coupling::slender_body_drift(sys, {0.0});
+  const hydro::DriftCoefficients plain = coupling::slender_body_drift(sys, {0.0}, false);
   // (b) The same with MacCamy-Fuchs on the four columns above the base columns (the diffraction
   //     phase of their inertia load: on a single cylinder 0.8-1.13 x the exact drift for kR <= 1,
   //     tests/hydro/slender_body_drift_test.cpp).
   for (auto& m : sys.hull.members)
     if (m.name == "Main Column" || m.name.rfind("Upper Column", 0) == 0) m.maccamy_fuchs = true;
-  const hydro::DriftCoefficients mcf = coupling::slender_body_drift(sys, {0.0});
+  const hydro::DriftCoefficients mcf = coupling::slender_body_drift(sys, {0.0}, false);
   const auto& P = plain.headings[0];
   const auto& M = mcf.headings[0];
   ASSERT_EQ(P.omega_rads.size(), W.omega_rads.size());
@@ -124,7 +124,9 @@ TEST(SlenderDriftCase, RunsInTheTimeDomainAndIsZeroInStillWater) {
   coupling::Simulation sim(waves.system);
   test::CaptureSink out;
   sim.run(out);
-  const hydro::DriftCoefficients c = coupling::slender_body_drift(waves.system, {0.0});
+  // One regular component: the run sums the field exactly (no cache), so its default terms leave
+  // out motion_gradient too (coupling/slender_drift.hpp).
+  const hydro::DriftCoefficients c = coupling::slender_body_drift(waves.system, {0.0}, true);
   const Vec6 T = hydro::WaveDrift::coefficient(c.headings[0], 2 * kPi / 8.0);
   const auto& last = out.rows.back();
   ASSERT_NE(T(0), 0.0);
@@ -138,6 +140,40 @@ TEST(SlenderDriftCase, RunsInTheTimeDomainAndIsZeroInStillWater) {
   sim2.run(out2);
   for (const auto& row : out2.rows)
     for (std::size_t j = 1; j < row.size(); ++j) EXPECT_EQ(row[j], 0.0);
+}
+
+// Which terms a run adds (docs/second_order.md, "Overlap with the time domain"): without `terms:`,
+// not those the strip model already carries on its instantaneous wetted geometry
+// (relative_elevation, motion_gradient and load_rotation: tests/hydro/slender_body_motion_test.cpp
+// reproduces them from hydro::Hull::evaluate; waterline_wedge: its buoyancy's waterline cut, taken
+// off along the axis only), motion_gradient only when the kinematics are exact (the cache reads
+// them at the strips' initial positions); `terms: all` and a list as written.
+TEST(SlenderDriftCase, DefaultTermsAreThoseTheStripModelLacks) {
+  const fs::path dir = temp_dir("terms");
+  auto terms = [&](const std::string& t, bool exact) {
+    std::ofstream(dir / "t.yaml") << "fowtsim: 1\n"
+                                     "environment: {water_depth: 200}\n"
+                                     "platform: {file: " << (kOc4 / "oc4_platform.yaml").string()
+                                  << ", wave_drift: {source: slender_body, frequencies_hz: [0.1, 0.2]" << t << "}}\n"
+                                     "simulation: {dt: 0.05, t_end: 1}\n";
+    return coupling::slender_terms(*io::load_case((dir / "t.yaml").string()).system.slender_drift, exact);
+  };
+  using T = hydro::SlenderTerm;
+  const hydro::SlenderTermSet cached = terms("", false), exact = terms("", true);
+  for (T t : {T::convective, T::axial_divergence, T::rainey_rotation, T::end_loads, T::surface_intersection}) {
+    EXPECT_TRUE(cached.has(t) && exact.has(t)) << hydro::slender_term_name(t);
+  }
+  for (T t : {T::relative_elevation, T::waterline_wedge, T::load_rotation}) {
+    EXPECT_FALSE(cached.has(t) || exact.has(t)) << hydro::slender_term_name(t);
+  }
+  EXPECT_TRUE(cached.has(T::motion_gradient));
+  EXPECT_FALSE(exact.has(T::motion_gradient));
+  const hydro::SlenderTermSet all = terms(", terms: all", true), two = terms(", terms: [end_loads, load_rotation]", true);
+  for (int i = 0; i < hydro::kSlenderTermCount; ++i) {
+    const T t = static_cast<T>(i);
+    EXPECT_TRUE(all.has(t)) << hydro::slender_term_name(t);
+    EXPECT_EQ(two.has(t), t == T::end_loads || t == T::load_rotation) << hydro::slender_term_name(t);
+  }
 }
 
 TEST(SlenderDriftCase, BadKeysNameTheKey) {
@@ -163,6 +199,9 @@ TEST(SlenderDriftCase, BadKeysNameTheKey) {
   EXPECT_NE(m.find(at + "frequencies_hz: missing"), std::string::npos) << m;
   m = message("{source: slender_body, frequencies_hz: [0.1, 0.2], terms: [convection]}");
   EXPECT_NE(m.find(at + "terms: unknown term 'convection'; expected some of convective,"), std::string::npos) << m;
+  m = message("{source: slender_body, frequencies_hz: [0.1, 0.2], terms: most}");
+  EXPECT_NE(m.find(at + "terms:"), std::string::npos) << m;
+  EXPECT_NE(m.find("all"), std::string::npos) << m;
   m = message("{source: slender_body, frequencies_hz: [0.1, 0.2], qtf: x.12d}");
   EXPECT_NE(m.find(at + "qtf: not with source: slender_body"), std::string::npos) << m;
   m = message("{source: panel, qtf: x.12d}");
