@@ -4,7 +4,7 @@ title: Heave-plate study (issue #9) at its site with the floating DTU 10 MW - de
 # two conditions of the issue, operational (rotor_floating.yaml, controller dtu10mw_nautilus_floating)
 # and parked (rotor_parked.yaml: feathered, idling), at the site (site.yaml: 200 m, tide +3.5 m,
 # JONSWAP Hs 5 m Tp 10.5 s, current 0.78 m/s; steady 10.5 m/s wind, shear 0.14) with the site mooring
-# (mooring.yaml). 5 x 2 = 10 runs of 1000 s (about 2.5 min each on one core here), statistics after 200 s.
+# (mooring.yaml). 5 x 2 = 10 runs of 1000 s (0.5-1.5 min each on one core here), statistics after 200 s.
 # Run:  build/bin/fowtsim sweep cases/heave_plate_study/site_study.yaml -o out/site --threads 2
 # What to look at: out/site/summary.csv, one row per design and condition: PtfmSurge/Heave/Pitch
 # mean, std, max and mpm3h (the most probable 3 h maximum); TwrBsMyt (tower-base fore-aft moment);
