@@ -194,8 +194,9 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
   }
 
   // Load continuation: the equilibrium without the environmental loads first, then the loads added
-  // in increments, each solve starting from the last equilibrium, an increment halved when its solve
-  // fails or turns the platform by more than 3 deg. It follows the loaded equilibrium from the
+  // in increments, each solve starting from the last one, an increment halved when its solve does
+  // not come near the branch (kIncrementReduction; the full load: converged) or turns the platform
+  // by more than 3 deg. It follows the loaded equilibrium from the
   // unloaded one: a full-load Newton step from the unloaded pose can land on another root of the
   // hydrostatics (a hull with little freeboard, pitched by the thrust past a column top, swings to
   // an upwind pose with that column under water), and where the loads have no equilibrium (the

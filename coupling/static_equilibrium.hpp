@@ -22,8 +22,9 @@ struct EquilibriumResult {
 };
 
 /// Starts from q0 with velocities v0 (only the rotor speed may be non-zero). Throws NumericalError
-/// if a solve does not converge in `max_iterations`, or if the full loads have no equilibrium on the
-/// branch from the unloaded one (the message says how much of them the last equilibrium carries).
+/// if the unloaded solve does not converge in `max_iterations`, or if the full loads have no
+/// equilibrium on the branch from the unloaded one (the message says how much of them the last
+/// equilibrium carries). The increments take at most 8 iterations, the full load at most 25.
 EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const VecX& v0, int max_iterations = 50);
 
 }  // namespace fowt::coupling
