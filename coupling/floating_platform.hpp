@@ -5,15 +5,18 @@
 /// quaternion, tower modal coordinates), v = [vx vy vz | wx wy wz | eta'_1..eta'_n], global frame.
 #include <array>
 #include <memory>
-#include <optional>
+#include <vector>
 
-#include "coupling/flooding_coupling.hpp"
 #include "aero/windage.hpp"
+#include "core/rigid_motion.hpp"
+#include "coupling/flooding_coupling.hpp"
+#include "coupling/load_module.hpp"
+#include "coupling/module_additional.hpp"
 #include "coupling/ramp.hpp"
 #include "coupling/rotor_coupling.hpp"
 #include "coupling/second_order_system.hpp"
 #include "coupling/tower_coupling.hpp"
-#include "core/rigid_motion.hpp"
+#include "hydro/current_profile.hpp"
 #include "hydro/hull.hpp"
 #include "hydro/wave_drift.hpp"
 #include "hydro/wave_field.hpp"
@@ -23,16 +26,7 @@
 
 namespace fowt::coupling {
 
-/// Loads users add by hand, as in HydroDyn (AddF0, AddCLin, AddBLin, AddBQuad): about the
-/// reference point, global frame, on the displacement from the undisplaced pose (origin, upright).
-struct AdditionalLoads {
-  Vec6 preload = Vec6::Zero();             ///< [N, N m]
-  Mat6 stiffness = Mat6::Zero();           ///< [N/m, N/rad, N m/m, N m/rad]
-  Mat6 damping = Mat6::Zero();             ///< linear [N s/m ...]
-  Mat6 quadratic_damping = Mat6::Zero();   ///< F = -Bq (|v| v) componentwise
-};
-
-/// Everything known after the last `evaluate`: for outputs.
+/// Everything known after the last `evaluate`: for outputs. Each load module fills its part.
 struct PlatformSnapshot {
   double t_s = 0.0;
   double ramp = 0.0;
@@ -44,50 +38,64 @@ struct PlatformSnapshot {
   TowerSnapshot tower;  ///< empty vectors without a flexible tower
   RotorSnapshot rotor;  ///< meaningful only with a rotor
   FloodingSnapshot flooding;  ///< empty without compartments
-  Wrench drift;               ///< second-order slow-drift loads (attach_wave_drift), global, about the reference point
-  Wrench windage;       ///< wind drag on the above-water hull and topsides (attach_windage), about the reference point, global; zero without
+  Wrench drift;               ///< second-order slow-drift loads, global, about the reference point
+  Wrench windage;       ///< wind drag on the above-water hull and topsides, about the reference point, global; zero without
 };
 
+class HullModule;
+class MooringModule;
+class TowerModule;
+class RotorModule;
+class FloodingModule;
+class WaveDriftModule;
+class WindageModule;
+
+/// The 6-DOF rigid body and the load modules on it (load_module.hpp), as one second-order system.
+/// The platform knows the modules only through their contract; the typed accessors below are
+/// for the outputs and analyses of the modules fowtsim has.
 class FloatingPlatform : public SecondOrderSystem {
  public:
-  FloatingPlatform(structure::RigidBody body, std::shared_ptr<const hydro::Hull> hull, hydro::WaveField waves,
-                   std::shared_ptr<const hydro::WaveKinematicsCache> cache, hydro::CurrentProfile current,
-                   std::unique_ptr<mooring::MooringModel> mooring, AdditionalLoads extra, Ramp ramp,
+  /// `waves` (the incident sea; an empty field is still water) is shared with the modules that
+  /// feel it. The body's mass properties include every rigid mass (tower and RNA too).
+  FloatingPlatform(structure::RigidBody body, std::shared_ptr<const hydro::WaveField> waves, Ramp ramp,
                    std::array<bool, 6> free_dofs);
+  ~FloatingPlatform() override;
 
-  /// Attach a flexible tower (its rigid masses must already be in the body's mass properties).
-  void attach_tower(std::shared_ptr<const TowerCoupling> tower);
-  const TowerCoupling* tower() const { return tower_.get(); }
-  /// Number of tower modal DOFs (0 without a flexible tower); they follow the platform's six.
-  int n_tower() const { return tower_ ? tower_->n() : 0; }
-  /// Attach a rotor on the tower top (needs a tower, possibly with no modes: a rigid one). Its DOF
-  /// (azimuth in q, rotor speed in v) comes after the tower's.
-  void attach_rotor(std::shared_ptr<RotorCoupling> rotor);
-  RotorCoupling* rotor() { return rotor_.get(); }
-  const RotorCoupling* rotor() const { return rotor_.get(); }
-  int n_rotor() const { return rotor_ ? 1 : 0; }
-  /// Attach the second-order slow-drift loads (tabulated for this platform's sea), scaled by the
-  /// square of the wave ramp, none in still water.
-  void attach_wave_drift(std::shared_ptr<const hydro::WaveDrift> drift) { drift_ = std::move(drift); }
-  const hydro::WaveDrift* wave_drift() const { return drift_.get(); }
-  /// Attach compartments (internal water, openings, flooding; its state is the water volumes).
-  void attach_flooding(std::shared_ptr<FloodingCoupling> flooding);
-  FloodingCoupling* flooding() { return flooding_.get(); }
-  const FloodingCoupling* flooding() const { return flooding_.get(); }
-  /// Whether a model ended the run (capsize) at the last accepted step.
-  bool run_ended() const { return ended_; }
+  /// Adds a load module: it is evaluated in the order of its stage (and after the modules of the
+  /// same stage added before it); its DOFs, if any, follow those of the modules before it.
+  /// Returns it (the platform owns it).
+  LoadModule& add(std::unique_ptr<LoadModule> module);
+  const std::vector<std::unique_ptr<LoadModule>>& modules() const { return modules_; }
+
   /// The sea surface height (global z) above (x, y) at t: mean level + ramped wave elevation.
   double outside_level(double x_m, double y_m, double t_s) const;
+  /// The same as a function, for the modules that need the sea surface (flooding).
+  FloodingCoupling::OutsideLevel sea_surface() const;
+
+  // --- The modules fowtsim has, for outputs and analyses (null / absent when not there).
+  const hydro::Hull& hull() const { return *hull_; }
+  bool has_hull() const { return hull_ != nullptr; }
+  const hydro::WaveKinematicsCache* wave_cache() const;
+  const hydro::CurrentProfile& current() const;
+  mooring::MooringModel* mooring() { return mooring_; }
+  const mooring::MooringModel* mooring() const { return mooring_; }
+  const TowerCoupling* tower() const { return tower_; }
+  /// Number of tower modal DOFs (0 without a flexible tower); they follow the platform's six.
+  int n_tower() const { return tower_ ? tower_->n() : 0; }
+  RotorCoupling* rotor() { return rotor_; }
+  const RotorCoupling* rotor() const { return rotor_; }
+  int n_rotor() const { return rotor_ ? 1 : 0; }
   int rotor_pos_index() const { return 7 + n_tower(); }
   int rotor_vel_index() const { return 6 + n_tower(); }
-  /// Wind drag on the above-water parts of the platform (aero::Windage) in `wind` (null = still
-  /// air), above the still-water level at global z = `waterline_z_m`. Not ramped (as the rotor).
-  void attach_windage(std::shared_ptr<const aero::Windage> windage, std::shared_ptr<const aero::WindField> wind,
-                      double waterline_z_m = 0.0);
-  const aero::Windage* windage() const { return windage_.get(); }
+  const hydro::WaveDrift* wave_drift() const { return drift_; }
+  FloodingCoupling* flooding() { return flooding_; }
+  const FloodingCoupling* flooding() const { return flooding_; }
+  const aero::Windage* windage() const { return windage_; }
+  /// Whether a module ended the run (capsize) at the last accepted step.
+  bool run_ended() const { return ended_; }
 
-  int n_pos() const override { return 7 + n_tower() + n_rotor(); }
-  int n_vel() const override { return 6 + n_tower() + n_rotor(); }
+  int n_pos() const override { return 1 + n_vel(); }
+  int n_vel() const override { return n_vel_; }
   void increment_pos(VecX& q1, const VecX& q0, const VecX& dq) const override;
   VecX difference_pos(const VecX& q1, const VecX& q0) const override;
   void position_rate(const VecX& q, const VecX& v, VecX& qdot) const override;
@@ -106,12 +114,9 @@ class FloatingPlatform : public SecondOrderSystem {
   const PlatformSnapshot& snapshot() const { return snap_; }
   structure::RigidBody& body() { return body_; }
   const structure::RigidBody& body() const { return body_; }
-  const hydro::Hull& hull() const { return *hull_; }
-  const hydro::WaveField& waves() const { return waves_; }
-  const hydro::WaveKinematicsCache* wave_cache() const { return cache_.get(); }
-  const hydro::CurrentProfile& current() const { return current_; }
-  mooring::MooringModel* mooring() { return mooring_.get(); }
-  const mooring::MooringModel* mooring() const { return mooring_.get(); }
+  const hydro::WaveField& waves() const { return *waves_; }
+  const std::shared_ptr<const hydro::WaveField>& wave_field() const { return waves_; }
+  const Ramp& ramp() const { return ramp_; }
 
   /// Calm water: no waves whatever the time, the current at its full (unramped) speed; for the
   /// static equilibrium before a run and the linearisation about it.
@@ -126,35 +131,33 @@ class FloatingPlatform : public SecondOrderSystem {
   void begin_run(double t0_s, const VecX& q, const VecX& v);
 
   /// After an accepted step at (t, q, v): lets models with history commit it (dynamic mooring
-  /// lines, line failure by tension).
+  /// lines, line failure by tension, unsteady aerodynamics, compartment water).
   void accept_step(double t_s, const VecX& q, const VecX& v);
 
-  /// Linearisation of every load about a pose in still water (for the Jacobian and linear analysis).
+  /// Linearisation of the body and every load about a pose in still water (6 x 6, for the
+  /// static equilibrium's Jacobian and the linear analysis).
   LinearContribution linearise(const RigidMotion& pose);
 
  private:
   double static_load_fraction() const { return still_water_ ? static_load_fraction_ : 1.0; }
+  LoadState state_at(double t_s, const VecX& q, const VecX& v, const RigidMotion& body) const;
+  void index_module(LoadModule& m);
 
   structure::RigidBody body_;
-  std::shared_ptr<const hydro::Hull> hull_;
-  hydro::WaveField waves_;
-  std::shared_ptr<const hydro::WaveKinematicsCache> cache_;
-  hydro::CurrentProfile current_;
-  std::unique_ptr<mooring::MooringModel> mooring_;
-  AdditionalLoads extra_;
+  std::shared_ptr<const hydro::WaveField> waves_;
   Ramp ramp_;
   std::array<bool, 6> free_;
-  Vec3 x0_ = Vec3::Zero();       // undisplaced pose: the reference of AdditionalLoads
-  Mat3 R0_ = Mat3::Identity();
-  std::shared_ptr<const TowerCoupling> tower_;
-  std::shared_ptr<RotorCoupling> rotor_;
-  std::shared_ptr<FloodingCoupling> flooding_;
-  FloodingCoupling::OutsideLevel outside_;
-  std::shared_ptr<const hydro::WaveDrift> drift_;
-  // Windage (attach_windage).
-  std::shared_ptr<const aero::Windage> windage_;
-  std::shared_ptr<const aero::WindField> windage_wind_;
-  double windage_waterline_z_m_ = 0.0;
+  std::vector<std::unique_ptr<LoadModule>> modules_;
+  int n_vel_ = 6;
+  // Typed views of the modules fowtsim has (index_module).
+  const HullModule* hull_module_ = nullptr;
+  const hydro::Hull* hull_ = nullptr;
+  mooring::MooringModel* mooring_ = nullptr;
+  const TowerCoupling* tower_ = nullptr;
+  RotorCoupling* rotor_ = nullptr;
+  FloodingCoupling* flooding_ = nullptr;
+  const hydro::WaveDrift* drift_ = nullptr;
+  const aero::Windage* windage_ = nullptr;
   bool still_water_ = false;
   double static_load_fraction_ = 1.0;
   bool ended_ = false;

@@ -17,8 +17,7 @@ std::unique_ptr<FloatingPlatform> free_body() {
   p.cog_m = Vec3::Zero();
   p.inertia_cog_kgm2 = Vec3(100.0, 200.0, 300.0).asDiagonal();
   structure::RigidBody body(p, 0.0);
-  return std::make_unique<FloatingPlatform>(std::move(body), nullptr, hydro::WaveField(), nullptr,
-                                            hydro::CurrentProfile(), nullptr, AdditionalLoads(), Ramp(),
+  return std::make_unique<FloatingPlatform>(std::move(body), nullptr, Ramp(),
                                             std::array<bool, 6>{true, true, true, true, true, true});
 }
 

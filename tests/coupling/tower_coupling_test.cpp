@@ -7,6 +7,7 @@
 #include "core/eigenproblems.hpp"
 
 #include "coupling/floating_platform.hpp"
+#include "coupling/module_tower.hpp"
 #include "coupling/hht_integrator.hpp"
 #include "structure/flexible_tower.hpp"
 
@@ -47,9 +48,9 @@ std::unique_ptr<FloatingPlatform> platform_with_tower(double base_mass, double g
   std::vector<RigidMass> masses = {{"base", base_mass, Vec3::Zero(), Vec3(1e8, 1e8, 1e8).asDiagonal()}};
   for (const auto& m : tc->tower().rigid_masses()) masses.push_back(m);
   RigidBody body(MassProperties::combine(masses), g);
-  auto p = std::make_unique<FloatingPlatform>(std::move(body), nullptr, hydro::WaveField(), nullptr,
-                                              hydro::CurrentProfile(), nullptr, extra, Ramp(), free);
-  p->attach_tower(tc);
+  auto p = std::make_unique<FloatingPlatform>(std::move(body), nullptr, Ramp(), free);
+  p->add(std::make_unique<AdditionalLoadsModule>(extra));
+  p->add(std::make_unique<TowerModule>(tc));
   return p;
 }
 
@@ -191,9 +192,9 @@ TEST(TowerCoupling, StiffTowerPitchesLikeOneRigidBody) {
   std::vector<RigidMass> masses = {{"base", 1e6, Vec3::Zero(), Vec3(1e8, 1e8, 1e8).asDiagonal()}};
   for (const auto& m : tc->tower().rigid_masses()) masses.push_back(m);
   RigidBody body(MassProperties::combine(masses), 0.0);
-  FloatingPlatform p(std::move(body), nullptr, hydro::WaveField(), nullptr, hydro::CurrentProfile(), nullptr, extra,
-                     Ramp(), {false, false, false, false, true, false});
-  p.attach_tower(tc);
+  FloatingPlatform p(std::move(body), nullptr, Ramp(), {false, false, false, false, true, false});
+  p.add(std::make_unique<AdditionalLoadsModule>(extra));
+  p.add(std::make_unique<TowerModule>(tc));
   const double h = 10.0;
   const double I_O = 1e8 + kTip * (h + kL) * (h + kL) + mpl * (std::pow(h + kL, 3) - std::pow(h, 3)) / 3.0;
   const double expected = std::sqrt(k_theta / I_O);

@@ -1,0 +1,39 @@
+#pragma once
+/// \file The rotor as a load module with one DOF (azimuth in q, rotor speed in v), on the tower
+/// top (RotorCoupling): drivetrain inertia, aerodynamic, gyroscopic and drivetrain loads. In
+/// still water its aerodynamic loads are scaled by the load fraction (the static equilibrium's
+/// continuation).
+#include <memory>
+
+#include "coupling/load_module.hpp"
+#include "coupling/module_tower.hpp"
+#include "coupling/rotor_coupling.hpp"
+
+namespace fowt::coupling {
+
+class RotorModule final : public LoadModule {
+ public:
+  /// `tower`: the module of the tower it stands on (added to the same platform, before it).
+  RotorModule(std::shared_ptr<RotorCoupling> rotor, const TowerModule& tower) : rotor_(std::move(rotor)), tower_(&tower) {}
+
+  LoadStage stage() const override { return LoadStage::rotor; }
+  std::string name() const override { return "rotor"; }
+  int n_dofs() const override { return 1; }
+  void prepare_output(PlatformSnapshot& out) const override;
+  void evaluate(const LoadState& s, MatX& M, VecX& F, PlatformSnapshot& out) override;
+  /// The shaft brake is stiff (regularised Coulomb friction): its damping goes into the Jacobian.
+  /// The aerodynamic derivatives are left out (soft beside the inertia on these DOFs; Newton
+  /// converges without them); the linear analysis takes them from RotorAero::linearise.
+  void add_tangent(const LoadState& s, MatX& C, MatX& K) const override;
+  /// The unsteady aerodynamic states, from the step's last evaluation (at its time; its state is
+  /// that of the last Newton iterate, within the Newton tolerance of the step's end).
+  void accept_step(const LoadState& s, PlatformSnapshot& out) override;
+
+  RotorCoupling& rotor() { return *rotor_; }
+
+ private:
+  std::shared_ptr<RotorCoupling> rotor_;
+  const TowerModule* tower_;
+};
+
+}  // namespace fowt::coupling
