@@ -36,7 +36,10 @@ void FullFieldData::validate() const {
 }
 
 FullFieldWind::FullFieldWind(FullFieldData data, const FullFieldOptions& options)
-    : d_(std::move(data)), o_(options) {
+    : FullFieldWind(std::make_shared<const FullFieldData>(std::move(data)), options) {}
+
+FullFieldWind::FullFieldWind(std::shared_ptr<const FullFieldData> data, const FullFieldOptions& options)
+    : data_(std::move(data)), d_(*data_), o_(options) {
   d_.validate();
   if (!std::isfinite(o_.direction_rad) || !(std::abs(o_.upflow_rad) < 0.5 * kPi) || !std::isfinite(o_.surface_level_m))
     throw InputError(d_.source + ": direction must be finite, upflow within (-90, 90) deg, surface level finite");

@@ -1,6 +1,7 @@
 #pragma once
 /// \file Turbulent full-field wind: velocities on a y-z grid versus time (TurbSim .bts; reader in
 /// io/turbsim_bts.hpp), convected by Taylor's frozen turbulence as InflowWind does.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -68,10 +69,12 @@ class FullFieldWind final : public WindField {
  public:
   /// Validates `data` (throws InputError).
   FullFieldWind(FullFieldData data, const FullFieldOptions& options);
+  /// The same on data shared with others (a case's field, read once, used by every run of it).
+  FullFieldWind(std::shared_ptr<const FullFieldData> data, const FullFieldOptions& options);
   Vec3 velocity(double t_s, const Vec3& x_m) const override;
   double reference_speed() const override { return d_.mean_speed_ms; }
 
-  const FullFieldData& data() const { return d_; }
+  const FullFieldData& data() const { return *data_; }
   const FullFieldOptions& options() const { return o_; }
   /// Time span the field covers for a point at x' = 0 without wrapping: [t_begin, t_end] [s]
   /// (non-periodic: [-x0/U, (nt-1) dt - x0/U]; periodic: [0, nt dt], repeating).
@@ -80,7 +83,8 @@ class FullFieldWind final : public WindField {
 
  private:
   [[noreturn]] void fail(const char* what, double t_s, const Vec3& x_m) const;
-  FullFieldData d_;
+  std::shared_ptr<const FullFieldData> data_;
+  const FullFieldData& d_;  // *data_
   FullFieldOptions o_;
   Mat3 rot_;        ///< wind frame -> global (columns: x', y', z')
   Vec3 pivot_;      ///< rotation centre (0, 0, surface + hub height)

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "apps/commands.hpp"
+#include "coupling/assembly.hpp"
 #include "core/error.hpp"
 #include "io/case_file.hpp"
 #include "mooring/quasi_static_mooring.hpp"
@@ -78,8 +79,8 @@ std::ofstream open_csv(const fs::path& p, const MooringArgs& a, const io::Loaded
 int cmd_mooring(const std::vector<std::string>& args) {
   const MooringArgs a = parse(args);
   const io::LoadedCase c = io::load_case(a.case_path);
-  if (!c.system.make_mooring) throw InputError("mooring: " + a.case_path + " has no mooring (model: none)");
-  std::unique_ptr<mooring::MooringModel> m = c.system.make_mooring();
+  if (!fowt::mooring::has_mooring(c.system.mooring)) throw InputError("mooring: " + a.case_path + " has no mooring (model: none)");
+  std::unique_ptr<mooring::MooringModel> m = fowt::coupling::build_mooring(c.system);
   std::error_code ec;
   fs::create_directories(a.out_dir, ec);
   if (ec) throw InputError("mooring: cannot create output directory " + a.out_dir + ": " + ec.message());

@@ -15,7 +15,7 @@
 #include "core/rotation.hpp"
 #include "coupling/stability.hpp"
 #include "coupling/stability_wind.hpp"
-#include "coupling/system_builder.hpp"
+#include "coupling/assembly.hpp"
 #include "io/case_file.hpp"
 
 namespace fowt::apps {
@@ -54,7 +54,7 @@ int cmd_stability(const std::vector<std::string>& args) {
   const io::LoadedCase lc = io::load_case(case_path, overrides);
   const coupling::SystemDefinition& sys = lc.system;
   if (sys.hull.members.empty()) throw InputError("stability: " + case_path + " has no hull (a fixed-base case)");
-  const auto p = coupling::build_platform(sys, hydro::WaveField{}, nullptr);
+  const auto p = coupling::build_system(sys, {.waves = false}).platform;
   const coupling::StabilityOptions& o = sys.stability;
   fs::create_directories(out_dir);
   const std::string stem = (fs::path(out_dir) / fs::path(case_path).stem()).string();

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "coupling/simulation.hpp"
+#include "coupling/assembly.hpp"
 #include "mooring/lumped_mass_mooring.hpp"
 #include "io/case_file.hpp"
 
@@ -82,7 +83,7 @@ int main(int argc, char** argv) {
   // The mooring on its own: a fresh model of the same case (dynamic lines only move forward in time).
   // Per step, as in the run: two trial loads at the step's end time (a first iterate 1 mm off, then
   // the converged one) and the accept at the converged state (dynamic lines take over that trial).
-  auto moor = def.make_mooring();
+  auto moor = fowt::coupling::build_mooring(def);
   t0 = Clock::now();
   Wrench w;
   for (long i = 0; i < n / 2; ++i) {

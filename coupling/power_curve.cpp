@@ -27,14 +27,14 @@ RotorAtRest rotor_at_rest(const SystemDefinition& sys_in) {
   sys.sim.equilibrium = false;
   sys.sim.initial_displacement.setZero();
   sys.rotor->steady_start = false;  // the curve finds its own operating points
-  sys.rotor->make_controller = {};  // ... with its own controller (none is run here)
+  sys.rotor->controller = {};  // ... with its own controller (none is run here)
   RotorAtRest r;
   r.sim = std::make_unique<Simulation>(sys);
   FloatingPlatform& p = r.sim->platform();
   const VecX zero = VecX::Zero(p.n_tower());
   r.kin = p.rotor()->kinematics(RigidMotion{}, *p.tower(), zero, zero, 0.0, 0.0, 0.0);
-  if (const auto* sw = dynamic_cast<const aero::SteadyWind*>(sys_in.wind.get())) {
-    r.wind = sw->params();
+  if (const auto* sw = std::get_if<aero::SteadyWindDefinition>(&sys_in.wind)) {
+    r.wind = sw->params;
   } else {
     r.wind.reference_height_m = std::max(1.0, r.kin.hub_position_m.z());
   }
@@ -47,8 +47,10 @@ RotorAtRest rotor_at_rest(const SystemDefinition& sys_in) {
 std::vector<CurvePoint> power_curve(const SystemDefinition& sys, const std::vector<double>& winds_ms) {
   RotorAtRest r = rotor_at_rest(sys);
   const RotorSetup& rs = *sys.rotor;
-  std::unique_ptr<control::Controller> ctrl = rs.make_controller ? rs.make_controller() : nullptr;
-  const auto* baseline = dynamic_cast<const control::BaselineController*>(ctrl.get());
+  const auto* params = std::get_if<control::BaselineControllerParams>(&rs.controller);
+  const std::unique_ptr<control::BaselineController> ctrl =
+      params ? std::make_unique<control::BaselineController>(*params) : nullptr;
+  const control::BaselineController* baseline = ctrl.get();
   if (!baseline)
     throw InputError("curve: the steady curve needs the case's controller to be `baseline` (its torque law and "
                      "pitch set point define the steady state)");

@@ -11,7 +11,7 @@
 #include "control/parked_controller.hpp"
 #include "core/rotation.hpp"
 #include "coupling/static_equilibrium.hpp"
-#include "coupling/system_builder.hpp"
+#include "coupling/assembly.hpp"
 
 namespace fowt::coupling {
 
@@ -21,29 +21,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-Simulation::Simulation(const SystemDefinition& def) : def_(def) {
+Simulation::Simulation(const SystemDefinition& def) : def_(resolve_model_stages(def)) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto hull = std::make_shared<const hydro::Hull>(def_.hull, def_.sea);
-  hydro::WaveField field(hydro::discretise(def_.waves, def_.sea, def_.wave_discretisation), def_.sea,
-                         def_.stretching);
+  System sys = build_system(def_);
+  platform_ = std::move(sys.platform);
   const DynamicState s0 = initial_state();
   const RigidMotion pose0 = FloatingPlatform::unpack(s0.q, s0.v);
-
-  std::shared_ptr<const hydro::WaveKinematicsCache> cache;
-  const std::size_t nc = field.components().size();
-  const bool use_cache = def_.sim.wave_kinematics == WaveKinematicsMode::cached ||
-                         (def_.sim.wave_kinematics == WaveKinematicsMode::automatic && nc > 4);
-  if (use_cache && nc > 0) {
-    double wmax = 0.0;
-    for (const auto& c : field.components()) wmax = std::max(wmax, c.omega_rads);
-    double dt = def_.sim.wave_cache_dt_s;
-    if (dt <= 0.0) dt = std::min(0.25, 2.0 * kPi / wmax / 10.0);
-    cache = std::make_shared<const hydro::WaveKinematicsCache>(field, hull->cache_points(pose0),
-                                                               def_.sim.t_end_s + 2.0 * dt, dt);
-  }
-  platform_ = build_platform(def_, std::move(field), cache);
-
-  if (def_.rotor) setup_rotor(pose0);
+  if (def_.rotor) setup_rotor(pose0, std::move(sys.controller));
   if (def_.sim.equilibrium) {
     const DynamicState s = initial_state();
     try {
@@ -63,11 +47,9 @@ Simulation::Simulation(const SystemDefinition& def) : def_(def) {
   wave_setup_wall_s_ = seconds_since(t0);
 }
 
-void Simulation::setup_rotor(const RigidMotion& pose0) {
+void Simulation::setup_rotor(const RigidMotion& pose0, std::unique_ptr<control::Controller> ctrl) {
   const RotorSetup& rs = *def_.rotor;
   RotorCoupling* rc = platform_->rotor();
-  std::unique_ptr<control::Controller> ctrl;
-  if (rs.make_controller) ctrl = rs.make_controller();
   double omega0 = rs.initial_rotor_speed_rads, pitch0 = rs.initial_pitch_rad, torque0 = 0.0;
   const auto* baseline = dynamic_cast<const control::BaselineController*>(ctrl.get());
   const VecX zero = VecX::Zero(platform_->n_tower());

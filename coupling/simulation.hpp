@@ -1,5 +1,6 @@
 #pragma once
-/// \file One time-domain run: builds the models from a SystemDefinition, integrates, writes rows.
+/// \file One time-domain run: builds the models from a SystemDefinition (coupling/assembly.hpp),
+/// integrates, writes rows.
 #include <functional>
 #include <memory>
 #include <string>
@@ -50,7 +51,7 @@ class Simulation {
 
  private:
   void write_row(OutputSink& sink, const DynamicState& s, std::vector<double>& row);
-  void setup_rotor(const RigidMotion& pose0);
+  void setup_rotor(const RigidMotion& pose0, std::unique_ptr<control::Controller> ctrl);
 
   SystemDefinition def_;
   std::unique_ptr<FloatingPlatform> platform_;

@@ -1,15 +1,16 @@
 #pragma once
 /// \file The validated description of one floating system and its run: what io/ produces from a
-/// case file and what Simulation builds the models from. All SI, angles in rad.
+/// case file and what the builder (coupling/assembly.hpp) builds the models from. Values only:
+/// where a module comes in kinds, the kind is a std::variant of their parameters. All SI, angles
+/// in rad.
 #include <array>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "coupling/arkode_integrator.hpp"
-#include "coupling/floating_platform.hpp"
+#include "coupling/module_additional.hpp"
 #include "coupling/hht_integrator.hpp"
 #include "coupling/linear_options.hpp"
 #include "coupling/stability_options.hpp"
@@ -17,8 +18,8 @@
 #include "coupling/rotor_coupling.hpp"
 #include "aero/rotor_aero.hpp"
 #include "aero/windage.hpp"
-#include "aero/wind_field.hpp"
-#include "control/controller.hpp"
+#include "aero/wind_definition.hpp"
+#include "control/controller_definition.hpp"
 #include "hydro/current_profile.hpp"
 #include "hydro/flooding.hpp"
 #include "hydro/drift_qtf.hpp"
@@ -28,7 +29,7 @@
 #include "hydro/sea_environment.hpp"
 #include "hydro/sea_state.hpp"
 #include "hydro/wave_field.hpp"
-#include "mooring/mooring_model.hpp"
+#include "mooring/mooring_definition.hpp"
 #include "structure/flexible_tower.hpp"
 #include "structure/mass_properties.hpp"
 
@@ -71,8 +72,8 @@ struct OutputOptions {
 struct RotorSetup {
   aero::RotorDefinition rotor;
   DrivetrainDefinition drivetrain;
-  /// Builds the controller; null = fixed demands (initial_pitch, generator torque 0).
-  std::function<std::unique_ptr<control::Controller>()> make_controller;
+  /// The controller; none (monostate) = fixed demands (initial_pitch, generator torque 0).
+  control::ControllerDefinition controller;
   double initial_rotor_speed_rads = 0.0;  ///< used unless `steady_start`
   double initial_pitch_rad = 0.0;         ///< used unless `steady_start`
   /// Start at the steady operating point of the mean hub wind (rotor speed, pitch, torque).
@@ -92,8 +93,8 @@ struct SystemDefinition {
   std::optional<structure::FlexibleTowerInput> tower;
   /// Rotor with drivetrain DOF and controller (needs `tower`).
   std::optional<RotorSetup> rotor;
-  /// The wind (null = still air).
-  std::shared_ptr<const aero::WindField> wind;
+  /// The wind (monostate = still air).
+  aero::WindDefinition wind;
   hydro::HullDefinition hull;
   /// Mean-drift coefficients for the second-order slow-drift loads (`platform.wave_drift`; none: off).
   std::optional<hydro::DriftCoefficients> wave_drift;
@@ -108,8 +109,8 @@ struct SystemDefinition {
   /// Wind drag on the above-water hull and topsides (`platform.windage`), in `wind`; none = no
   /// windage. Cylinders from the hull (`from_hull`) are already expanded into its items.
   std::optional<aero::WindageDefinition> windage;
-  /// Builds the mooring model (null function or null result = no mooring).
-  std::function<std::unique_ptr<mooring::MooringModel>()> make_mooring;
+  /// The mooring (monostate = none).
+  mooring::MooringDefinition mooring;
   AdditionalLoads additional;
   SimulationOptions sim;
   OutputOptions out;

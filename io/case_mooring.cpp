@@ -4,8 +4,7 @@
 
 #include "core/rotation.hpp"
 #include "io/case_sections.hpp"
-#include "mooring/linear_mooring.hpp"
-#include "mooring/lumped_mass_mooring.hpp"
+#include "coupling/assembly.hpp"
 #include "mooring/quasi_static_mooring.hpp"
 
 namespace fowt::io {
@@ -108,11 +107,7 @@ void read_mooring(const Node& n, coupling::SystemDefinition& sys, const CaseCont
       if (p.size() != 6) n.error_at("preload", "expected 6 numbers [Fx, Fy, Fz, Mx, My, Mz] in N, N m");
       else for (int i = 0; i < 6; ++i) f0(i) = p[static_cast<std::size_t>(i)];
     }
-    const Vec6 d0 = sys.sim.initial_displacement;
-    (void)d0;
-    sys.make_mooring = [K, f0]() -> std::unique_ptr<mooring::MooringModel> {
-      return std::make_unique<mooring::LinearMooring>(K, wrench_from_vector(f0));
-    };
+    sys.mooring = mooring::LinearMooringDefinition{K, f0};
     return;
   }
   // Quasi-static catenary lines.
@@ -283,21 +278,10 @@ void read_mooring(const Node& n, coupling::SystemDefinition& sys, const CaseCont
       lines.push_back(line);
     }
   if (has_lines && ln.is_sequence() && ln.raw().size() == 0) ln.error("needs at least one line");
-  // Lumped-mass lines feel the current on their relative velocity; with `waves: true` also the
-  // waves (the coupling supplies their kinematics: coupling/system_builder.cpp).
-  const hydro::CurrentProfile current = sys.current;
-  const hydro::SeaEnvironment sea = sys.sea;
-  sys.make_mooring = [lines, env, dynamic, lm, current, sea,
-                      d0 = sys.sim.initial_displacement]() -> std::unique_ptr<mooring::MooringModel> {
-    RigidMotion pose;
-    pose.position_m = d0.head<3>();
-    pose.orientation = rotation_from_euler(d0(3), d0(4), d0(5));
-    if (!dynamic) return std::make_unique<mooring::QuasiStaticMooring>(lines, env, pose);
-    mooring::FluidVelocity fluid;
-    if (current.kind != hydro::CurrentKind::none)
-      fluid = [current, sea](const Vec3& r, double) { return current.velocity(r.z(), sea); };
-    return std::make_unique<mooring::LumpedMassMooring>(lines, env, lm, pose, fluid);
-  };
+  // Lumped-mass lines feel the current on their relative velocity, with `waves: true` the waves
+  // too: the builder wires both (coupling/assembly.cpp).
+  if (dynamic) sys.mooring = mooring::LumpedMassMooringDefinition{lines, lm};
+  else sys.mooring = mooring::QuasiStaticMooringDefinition{lines};
 }
 
 void validate_models(const coupling::SystemDefinition& sys, const std::string& file) {
@@ -307,9 +291,9 @@ void validate_models(const coupling::SystemDefinition& sys, const std::string& f
   } catch (const InputError& e) {
     errs.add(file + ": platform." + e.what());
   }
-  if (sys.make_mooring) {
+  if (mooring::has_mooring(sys.mooring)) {
     try {
-      auto m = sys.make_mooring();
+      auto m = coupling::build_mooring(sys);
     } catch (const InputError& e) {
       errs.add(file + ": " + e.what());
     }

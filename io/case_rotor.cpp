@@ -121,7 +121,7 @@ void read_min_pitch(const Node& c, control::BaselineControllerParams& p) {
   for (double x : th) p.min_pitch_schedule.pitch_rad.push_back(x * kDegToRad);
 }
 
-std::function<std::unique_ptr<control::Controller>()> read_controller(const Node& c, int n_blades) {
+control::ControllerDefinition read_controller(const Node& c, int n_blades) {
   const std::string type = c.choice("type", {"baseline", "discon", "parked", "none"}, "baseline");
   if (type == "baseline") {
     c.allow_only({"type", "preset", "sample_interval", "min_speed_pitch", "min_pitch_schedule", "min_pitch_wind_filter"});
@@ -137,14 +137,14 @@ std::function<std::unique_ptr<control::Controller>()> read_controller(const Node
     ErrorList errs;
     p.validate(errs, c.path());
     for (const auto& m : errs.messages()) c.error(m);
-    return [p]() { return std::make_unique<control::BaselineController>(p); };
+    return p;
   }
   if (type == "parked") {
     c.allow_only({"type", "pitch_deg", "brake"});
     control::ParkedControllerParams p;
     p.feather_pitch_rad = c.number("pitch_deg", 90.0) * kDegToRad;
     p.brake_on = c.boolean("brake", false);
-    return [p]() { return std::make_unique<control::ParkedController>(p); };
+    return p;
   }
   if (type == "discon") {
     c.allow_only({"type", "library", "procedure", "in_file", "interval"});
@@ -160,7 +160,7 @@ std::function<std::unique_ptr<control::Controller>()> read_controller(const Node
     } catch (const InputError& e) {
       c.error_at("library", e.what());
     }
-    return [p]() { return std::make_unique<control::DisconController>(p); };
+    return p;
   }
   c.allow_only({"type"});
   return {};
@@ -231,7 +231,7 @@ void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optio
   rs.drivetrain.rotor_inertia_kgm2 = rotor_inertia;
 
   if (auto c = n.optional_child("controller")) {
-    rs.make_controller = read_controller(*c, def.n_blades);
+    rs.controller = read_controller(*c, def.n_blades);
     if (c->text("type", "") == "parked" && c->boolean("brake", false) && rs.drivetrain.brake_torque_hss_Nm <= 0.0)
       c->error_at("brake", "a braked rotor needs the brake's torque: give drivetrain.brake_torque [N m, high-speed shaft] "
                            "(NREL 5 MW: 28116.2, ServoDyn HSSBrTqF)");

@@ -3,7 +3,7 @@
 
 #include "coupling/channels.hpp"
 #include "io/case_sections.hpp"
-#include "coupling/system_builder.hpp"
+#include "coupling/assembly.hpp"
 
 namespace fowt::io {
 
@@ -101,7 +101,7 @@ void read_outputs(const Node& n, coupling::SystemDefinition& sys) {
   if (!sys.out.channels.empty() && n.errors()->empty()) {
     std::unique_ptr<coupling::FloatingPlatform> platform;
     try {
-      platform = coupling::build_platform(sys, hydro::WaveField(), nullptr);
+      platform = coupling::build_system(sys, {.waves = false}).platform;
     } catch (const InputError&) {
       // reported by validate_models, with its key path
     }

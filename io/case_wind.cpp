@@ -111,7 +111,7 @@ aero::WindGust read_gust(const Node& g, const aero::SteadyWindParams& p) {
   return gust;
 }
 
-std::shared_ptr<const aero::WindField> read_steady(const Node& n) {
+aero::WindDefinition read_steady(const Node& n) {
   const std::size_t before = n.errors()->size();
   n.allow_only({"type", "speed_mps", "reference_height_m", "shear_exponent", "direction_deg", "upflow_deg",
                 "surface_level_m", "gust"});
@@ -133,11 +133,12 @@ std::shared_ptr<const aero::WindField> read_steady(const Node& n) {
     if (p.speed_ms + gust.speed_change_ms < 0.0)
       n.error_at("gust", "speed_change_mps takes the reference speed below zero");
   }
-  if (n.errors()->size() != before) return nullptr;  // reported with file and line; build nothing
-  return std::make_shared<aero::SteadyWind>(p, gust);  // throws InputError if something slipped through
+  if (n.errors()->size() != before) return {};  // reported with file and line
+  (void)aero::SteadyWind(p, gust);  // its own checks: throws InputError if something slipped through
+  return aero::SteadyWindDefinition{p, gust};
 }
 
-std::shared_ptr<const aero::WindField> read_turbsim(const Node& n, const std::string& case_file) {
+aero::WindDefinition read_turbsim(const Node& n, const std::string& case_file) {
   const std::size_t before = n.errors()->size();
   n.allow_only({"type", "file", "direction_deg", "upflow_deg", "surface_level_m", "out_of_grid"});
   const Frame f = read_frame(n);
@@ -148,35 +149,37 @@ std::shared_ptr<const aero::WindField> read_turbsim(const Node& n, const std::st
   o.out_of_grid = n.choice("out_of_grid", {"error", "clamp"}, "error") == "clamp" ? aero::OutOfGrid::clamp
                                                                                    : aero::OutOfGrid::error;
   const std::string file = n.text("file");
-  if (file.empty()) return nullptr;
+  if (file.empty()) return {};
   const fs::path path = fs::path(case_file).parent_path() / file;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     n.error_at("file", "cannot open TurbSim file '" + path.string() + "' (relative to the case file's folder)");
-    return nullptr;
+    return {};
   }
   try {
     TurbSimFile ts = read_turbsim_bts(path.string());  // read even after other errors: report them all
-    if (n.errors()->size() != before) return nullptr;
-    return std::make_shared<aero::FullFieldWind>(std::move(ts.field), o);
+    if (n.errors()->size() != before) return {};
+    auto data = std::make_shared<const aero::FullFieldData>(std::move(ts.field));
+    (void)aero::FullFieldWind(data, o);  // checks the data and the options (InputError)
+    return aero::FullFieldWindDefinition{file, std::move(data), o};
   } catch (const InputError& e) {
     n.error_at("file", e.what());
-    return nullptr;
+    return {};
   }
 }
 
 }  // namespace
 
-std::shared_ptr<const aero::WindField> parse_wind(const Node& section, const std::string& case_file) {
+aero::WindDefinition parse_wind(const Node& section, const std::string& case_file) {
   ErrorList* errs = section.errors();
   const std::size_t before = errs->size();
   if (!section.is_map()) {
     section.error("expected a mapping with `type: none | steady | turbsim` (docs/wind.md)");
-    return nullptr;
+    return {};
   }
   const std::string type = section.choice("type", {"none", "steady", "turbsim"}, "");
-  if (errs->size() != before) return nullptr;  // missing or unknown type: its keys mean nothing yet
-  std::shared_ptr<const aero::WindField> field;
+  if (errs->size() != before) return {};  // missing or unknown type: its keys mean nothing yet
+  aero::WindDefinition field;
   try {
     if (type == "none") section.allow_only({"type"});
     else if (type == "steady") field = read_steady(section);
@@ -184,7 +187,7 @@ std::shared_ptr<const aero::WindField> parse_wind(const Node& section, const std
   } catch (const InputError& e) {
     section.error(e.what());
   }
-  if (errs->size() != before) return nullptr;
+  if (errs->size() != before) return {};
   return field;
 }
 

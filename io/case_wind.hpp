@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "aero/wind_field.hpp"
+#include "aero/wind_definition.hpp"
 #include "io/yaml_node.hpp"
 
 namespace fowt::io {
@@ -11,8 +11,8 @@ namespace fowt::io {
 /// Reads the `wind:` section `section` of the case file `case_file` (a TurbSim `file:` is relative
 /// to the case file's folder). Every problem is added to the section's ErrorList with file, line and
 /// key path, as the other sections do; nothing is thrown for bad input.
-/// \return the field; nullptr for `type: none`, or when this section added errors (the caller's
-/// ErrorList::throw_if_any() then reports them).
-std::shared_ptr<const aero::WindField> parse_wind(const Node& section, const std::string& case_file);
+/// \return the wind as data; none (monostate) for `type: none`, or when this section added errors
+/// (the caller's ErrorList::throw_if_any() then reports them).
+aero::WindDefinition parse_wind(const Node& section, const std::string& case_file);
 
 }  // namespace fowt::io

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "coupling/assembly.hpp"
 #include "io/case_file.hpp"
 
 namespace {
@@ -158,8 +159,8 @@ TEST(MooringCaseReader, MultiSegmentLinesAndErrors) {
 )";
   EXPECT_EQ(load_error(good), "");
   const auto c = fowt::io::load_case_text(kHead + good, "good.yaml");
-  ASSERT_TRUE(static_cast<bool>(c.system.make_mooring));
-  EXPECT_EQ(c.system.make_mooring()->n_lines(), 1u);
+  ASSERT_TRUE(fowt::mooring::has_mooring(c.system.mooring));
+  EXPECT_EQ(fowt::coupling::build_mooring(c.system)->n_lines(), 1u);
 
   std::string e = load_error(R"(    - {anchor: [250, 0, -150], fairlead: [33.5, 0, -8.3],
        segments: [{type: chain, length: 0}, {type: polyster, length: 250}]}
@@ -206,14 +207,14 @@ TEST(MooringCaseReader, LumpedMassMultiSegmentLinesAndErrors) {
        connections: [{mass: 5000, volume: 1.0}]}
 )";
   const auto c = fowt::io::load_case_text(head + good, "good.yaml");
-  ASSERT_TRUE(static_cast<bool>(c.system.make_mooring));
-  const auto m = c.system.make_mooring();
+  ASSERT_TRUE(fowt::mooring::has_mooring(c.system.mooring));
+  const auto m = fowt::coupling::build_mooring(c.system);
   ASSERT_EQ(m->n_lines(), 1u);
   EXPECT_EQ(m->n_nodes(0), 8u);  // 2 + round(250 / 50) elements
   // Settled on the quasi-static shape of the same description (fairlead tension within 2 %).
   std::string good_qs = good;  // the same lines without the lumped-mass key
   good_qs.erase(good_qs.find(", n_elements: 2"), 15);
-  const auto qs = fowt::io::load_case_text(kHead + good_qs, "good.yaml").system.make_mooring();
+  const auto qs = fowt::coupling::build_mooring(fowt::io::load_case_text(kHead + good_qs, "good.yaml").system);
   const double T_qs = qs->tensions()[0].fairlead_N;
   std::printf("  lumped-mass vs quasi-static fairlead tension: %.1f N vs %.1f N\n", m->tensions()[0].fairlead_N, T_qs);
   EXPECT_NEAR(m->tensions()[0].fairlead_N, T_qs, 0.02 * T_qs);

@@ -10,7 +10,7 @@
 #include "core/rotation.hpp"
 #include "coupling/simulation.hpp"
 #include "coupling/stability.hpp"
-#include "coupling/system_builder.hpp"
+#include "coupling/assembly.hpp"
 #include "io/case_file.hpp"
 #include "support/box_barge.hpp"
 #include "support/capture_sink.hpp"
@@ -76,7 +76,7 @@ TEST(FloodingCase, PostFloodingMeanMatchesTheStaticFloodedEquilibrium) {
   r /= n;
   m /= n;
   // The static reference: the damaged condition (the wing open to the sea), free floating.
-  const auto p = coupling::build_platform(lc.system, hydro::WaveField{}, nullptr);
+  const auto p = coupling::build_system(lc.system, {.waves = false}).platform;
   const auto cond = coupling::stability_conditions(*p);
   ASSERT_EQ(cond.size(), 2u);
   const RigidMotion eq = coupling::free_floating_equilibrium(*p, cond[1]);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "coupling/assembly.hpp"
 #include "core/rotation.hpp"
 #include "coupling/simulation.hpp"
 #include "io/case_file.hpp"
@@ -36,7 +37,7 @@ struct Design {
 // Issue #9's feasible designs (design 4 cannot float 14,710 t: design*.yaml).
 const Design kDesigns[] = {{1, 12.0}, {2, 13.0}, {3, 12.0}, {5, 11.0}, {6, 11.5}};
 
-std::unique_ptr<mooring::MooringModel> mooring_of(const io::LoadedCase& c) { return c.system.make_mooring(); }
+std::unique_ptr<mooring::MooringModel> mooring_of(const io::LoadedCase& c) { return fowt::coupling::build_mooring(c.system); }
 
 std::string load_error(const std::string& text, const std::string& name) {
   try {

@@ -7,6 +7,7 @@
 #include <complex>
 
 #include "coupling/frequency_response.hpp"
+#include "coupling/assembly.hpp"
 #include "coupling/linear_model.hpp"
 #include "coupling/linear_modes.hpp"
 #include "coupling/simulation.hpp"
@@ -179,7 +180,7 @@ TEST(LinearModel, TimeDomainCylinderHeaveMatchesClosedForm) {
 TEST(LinearModel, HeeledEquilibriumOfAnOffCentreMassMatchesTheWallSidedFormula) {
   const io::LoadedCase c = io::load_case(std::string(FOWT_SOURCE_DIR) + "/cases/twin_hull/free_decay_roll.yaml");
   coupling::SystemDefinition sys = c.system;
-  sys.make_mooring = {};
+  sys.mooring = {};
   sys.sim.free_dofs = {false, false, true, true, true, false};
   ASSERT_EQ(sys.masses.size(), 1u);
   const double dy = 0.1;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "coupling/simulation.hpp"
+#include "coupling/assembly.hpp"
 #include "io/case_file.hpp"
 #include "mooring/lumped_mass_mooring.hpp"
 #include "support/capture_sink.hpp"
@@ -47,12 +48,12 @@ TEST(LumpedMassCase, TwinHullThreeSegmentLinesRun) {
   lc.system.sim.t_end_s = 2.0;
   lc.system.out.channels = {"Time", "PtfmSurge", "FAIRTEN1", "FAIRTEN2", "L1N8PX", "L1N0PZ", "PtfmPitch"};
   io::LoadedCase qs = io::load_case(std::string(FOWT_SOURCE_DIR) + "/cases/twin_hull/mooring/free_decay_surge.yaml");
-  const auto qs_moor = qs.system.make_mooring();
+  const auto qs_moor = fowt::coupling::build_mooring(qs.system);
   RigidMotion pose;
   pose.position_m = Vec3(3.0, 0.0, 0.0);
   qs_moor->loads(0.0, pose);
   {  // 2 + 4 + 2 elements; sub-step 0.9 x 2 / sqrt(4 k / m) of the polyester (four_lines_lumped.yaml)
-    const auto m = lc.system.make_mooring();
+    const auto m = fowt::coupling::build_mooring(lc.system);
     const auto* lm = dynamic_cast<const mooring::LumpedMassMooring*>(m.get());
     ASSERT_NE(lm, nullptr);
     EXPECT_EQ(lm->line(0).n_segments(), 8);

@@ -10,7 +10,7 @@
 
 #include "coupling/stability.hpp"
 #include "coupling/stability_wind.hpp"
-#include "coupling/system_builder.hpp"
+#include "coupling/assembly.hpp"
 #include "io/case_file.hpp"
 #include "support/box_barge.hpp"
 
@@ -21,7 +21,7 @@ namespace {
 std::unique_ptr<coupling::FloatingPlatform> platform(const std::string& extra) {
   static io::LoadedCase lc;  // the platform keeps references into the definition's data
   lc = io::load_case_text(BoxBarge::yaml(extra), "barge.yaml");
-  return coupling::build_platform(lc.system, hydro::WaveField{}, nullptr);
+  return coupling::build_system(lc.system, {.waves = false}).platform;
 }
 coupling::StabilityOptions fine(double max_deg, double step_deg) {
   coupling::StabilityOptions o;
@@ -160,7 +160,7 @@ TEST(Stability, WindHeelingMomentIsTheDragTimesTheLeverToTheLateralResistance) {
       "    items: [{name: deck house, type: block, centre: [0, 0, 10], area: [200, 200, 0], shape_coefficient: 1.0}]\n";
   static io::LoadedCase lc;
   lc = io::load_case_text(BoxBarge::yaml(deck), "barge.yaml");
-  auto p = coupling::build_platform(lc.system, hydro::WaveField{}, nullptr);
+  auto p = coupling::build_system(lc.system, {.waves = false}).platform;
   ASSERT_TRUE(coupling::has_wind_heeling(lc.system));
   const double V = 51.44, F = 0.5 * 1.225 * 200.0 * V * V;
   const auto hm = coupling::wind_heeling_moment(lc.system, *p, V);

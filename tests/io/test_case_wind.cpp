@@ -32,7 +32,8 @@ std::unique_ptr<Parsed> parse(const std::string& yaml, const std::string& case_f
   const YAML::Node root = YAML::Load(yaml);
   io::Node top(root, "", std::make_shared<const std::string>(case_file), &out->errs);
   io::Node wind = top.child("wind");
-  out->field = io::parse_wind(wind, case_file);
+  const aero::WindDefinition def = io::parse_wind(wind, case_file);
+  out->field = aero::has_wind(def) ? aero::make_wind(def) : nullptr;
   return out;
 }
 

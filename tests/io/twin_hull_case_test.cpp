@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "coupling/output_sink.hpp"
+#include "coupling/assembly.hpp"
 #include "coupling/simulation.hpp"
 #include "hydro/hull.hpp"
 #include "io/case_file.hpp"
@@ -92,7 +93,7 @@ TEST(TwinHullCase, AllCasesLoad) {
       const io::LoadedCase c = io::load_case(kCases + name);
       EXPECT_EQ(c.system.hull.members.size(), 6u);
       EXPECT_DOUBLE_EQ(c.system.sea.depth_m, 150.0);
-      EXPECT_TRUE(static_cast<bool>(c.system.make_mooring));
+      EXPECT_TRUE(fowt::mooring::has_mooring(c.system.mooring));
     });
   }
 }
@@ -253,7 +254,7 @@ TEST(TwinHullCase, StripAddedMassAndMooringPeriods) {
   EXPECT_NEAR(A(1, 1), a22, 1e-9 * a22);
   EXPECT_NEAR(A(2, 2), a33, 1e-9 * a33);
   EXPECT_NEAR(A(5, 5), a66, 1e-9 * a66);
-  const Mat6 K = c.system.make_mooring()->linearise(RigidMotion{}).stiffness;
+  const Mat6 K = fowt::coupling::build_mooring(c.system)->linearise(RigidMotion{}).stiffness;
   const double m = mp.mass_kg, izz = mp.inertia_cog_kgm2(2, 2);
   const double t1 = 2.0 * kPi * std::sqrt((m + A(0, 0)) / K(0, 0)), t2 = 2.0 * kPi * std::sqrt((m + A(1, 1)) / K(1, 1));
   const double t6 = 2.0 * kPi * std::sqrt((izz + A(5, 5)) / K(5, 5));

@@ -158,7 +158,8 @@ TEST(WindageCase, TwinHullWindCaseMatchesItsPlatformAndComment) {
   }
   ASSERT_TRUE(w.system.windage.has_value());
   const aero::Windage wind(*w.system.windage);
-  const Wrench f = wind.loads(0.0, RigidMotion{}, w.system.wind.get());
+  const auto field = aero::has_wind(w.system.wind) ? aero::make_wind(w.system.wind) : nullptr;
+  const Wrench f = wind.loads(0.0, RigidMotion{}, field.get());
   const double fy = 136318.0 + 131320.0 + 88935.0;
   EXPECT_NEAR(f.force_N.y(), fy, 1e-5 * fy);
   EXPECT_NEAR(f.force_N.x(), 0.0, 1e-6 * fy);

@@ -1,0 +1,48 @@
+#pragma once
+/// \file The one builder: every model of a SystemDefinition built exactly once - the sea and its
+/// kinematics table, the hull, the mooring with the fluid it feels (current and waves), the rigid
+/// body with the tower's undeformed mass, the flexible tower, the rotor on it, the drift, the
+/// compartments, the windage, and the controller. run, check, linear, stability, modes, mooring,
+/// curve and sweep all build through it (docs/architecture.md).
+#include <memory>
+#include <vector>
+
+#include "control/controller.hpp"
+#include "coupling/floating_platform.hpp"
+#include "coupling/system_definition.hpp"
+#include "mooring/mooring_model.hpp"
+
+namespace fowt::coupling {
+
+struct BuildOptions {
+  /// false: still water (no wave field, no kinematics table), for what needs only the calm system
+  /// (static analyses, checking a case).
+  bool waves = true;
+};
+
+/// A built system: the platform with every load module on it, and the controller (null: none).
+struct System {
+  std::unique_ptr<FloatingPlatform> platform;
+  std::unique_ptr<control::Controller> controller;
+};
+
+/// Builds every model of `def` once. The stages that need a model first (the slender-body drift's
+/// RAOs: resolve_model_stages) must have run. Throws InputError for what only the models check.
+System build_system(const SystemDefinition& def, const BuildOptions& options = {});
+
+/// The definition with the stages that need a built model resolved into data: the slender-body
+/// drift (`platform.wave_drift: {source: slender_body}`) computed from the linear model of the
+/// system without it, into mean-drift coefficients for the sea's headings. A definition without
+/// such a stage comes back unchanged.
+SystemDefinition resolve_model_stages(const SystemDefinition& def);
+
+/// The mooring of `def` with both fluid hooks of lumped-mass lines wired: the current always, the
+/// incident waves (`waves`, ramped as the hull's) when the lines ask for them. Null for none.
+std::unique_ptr<mooring::MooringModel> build_mooring(const SystemDefinition& def,
+                                                     std::shared_ptr<const hydro::WaveField> waves = nullptr);
+
+/// The time step of the tables over a run of a sea's kinematics and drift loads: a tenth of the
+/// shortest wave period, at most 0.25 s; 1 s without waves.
+double wave_table_step(const std::vector<hydro::WaveComponent>& components);
+
+}  // namespace fowt::coupling
