@@ -74,7 +74,7 @@ std::vector<Channel> available_channels(const FloatingPlatform& sys) {
                        [moor, l, k, ax](const PlatformSnapshot&, const VecX&) { return moor->node_position(l, k)(ax); }});
   }
   // Per-member totals (new names, docs/channels.md): M<k>FD* drag, M<k>FI* inertia, M<k>FB* buoyancy.
-  const std::size_t nm = sys.hull().definition().members.size();
+  const std::size_t nm = sys.has_hull() ? sys.hull().definition().members.size() : 0;
   for (std::size_t m = 0; m < nm; ++m) {
     const std::string p = "M" + std::to_string(m + 1);
     add_vec(c, p + "FD", "i", "N", [m](const PlatformSnapshot& s, const VecX&) { return s.hull.members[m].drag.force_N; });
@@ -90,7 +90,8 @@ std::vector<Channel> available_channels(const FloatingPlatform& sys) {
   }
   add_tower_channels(sys, c);
   add_rotor_channels(sys, c);
-  if (sys.hull().definition().members.size() > 0) add_flooding_channels(sys, c);
+  if (nm > 0) add_flooding_channels(sys, c);
+  for (const auto& m : sys.modules()) m->add_channels(c);
   return c;
 }
 
@@ -116,6 +117,7 @@ std::vector<std::string> default_channel_names(const FloatingPlatform& sys) {
   if (sys.rotor())
     for (const char* t : {"RotSpeed", "GenSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust", "RotTorq", "RtAeroCp", "RtVAvgxh"})
       n.push_back(t);
+  for (const auto& m : sys.modules()) m->add_default_channels(n);
   return n;
 }
 

@@ -4,18 +4,13 @@
 #include <string>
 #include <vector>
 
+#include "coupling/channel.hpp"
 #include "coupling/floating_platform.hpp"
-#include "coupling/output_sink.hpp"
 
 namespace fowt::coupling {
 
-/// One computable channel. Values in OpenFAST's output units (deg, kN where OpenFAST uses kN).
-struct Channel {
-  ChannelInfo info;
-  std::function<double(const PlatformSnapshot&, const VecX& accel)> value;
-};
-
-/// Every channel this system can produce (names listed in docs/channels.md).
+/// Every channel this system can produce (names listed in docs/channels.md), the load modules' own
+/// (LoadModule::add_channels) last.
 std::vector<Channel> available_channels(const FloatingPlatform& sys);
 
 /// The flexible tower's channels (TTDspFA, YawBrTD*, TwrBs*, YawBr*, Q_T*), appended to `c`; none

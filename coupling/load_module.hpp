@@ -5,10 +5,12 @@
 /// Newton tangent, the linearisation and the end of each step; it knows none of them by its physics.
 /// docs/architecture.md says how to add one.
 #include <string>
+#include <vector>
 
 #include "core/linear_contribution.hpp"
 #include "core/rigid_motion.hpp"
 #include "core/types.hpp"
+#include "coupling/channel.hpp"
 
 namespace fowt::coupling {
 
@@ -96,6 +98,12 @@ class LoadModule {
   }
   /// Whether the module ended the run at the last accepted step (a capsize).
   virtual bool ended() const { return false; }
+
+  /// The module's own output channels (a lambda may read the module's state: it outlives every
+  /// channel list of its platform), and which of them a case without a channel list writes. The
+  /// modules fowtsim started with publish theirs in channels.cpp instead (they read the snapshot).
+  virtual void add_channels(std::vector<Channel>& c) const { (void)c; }
+  virtual void add_default_channels(std::vector<std::string>& names) const { (void)names; }
 
  private:
   int dof_offset_ = 6;

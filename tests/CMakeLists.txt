@@ -61,3 +61,6 @@ if(TARGET tests_apps AND FOWT_HAVE_HDF5)
   target_link_libraries(tests_apps PRIVATE fowt_hdf5)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/apps/sweep_hdf5_test.cpp PROPERTIES COMPILE_DEFINITIONS FOWT_HAVE_HDF5=1)
 endif()
+
+# The module graph: a physics folder including another (or anything above it) fails this test.
+add_test(NAME Architecture.ModuleLayering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
