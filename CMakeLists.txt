@@ -75,8 +75,8 @@ endif()
 set(FOWT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "shared/reference folder")
 add_compile_definitions(FOWT_VERSION="${PROJECT_VERSION}")
 
-# Layers (an arrow points from a user to what it uses):
-#   apps -> io -> coupling -> {aero, hydro, structure, control, mooring} -> core
+# Layers (an arrow points from a user to what it uses; tests/layering.cmake checks the includes):
+#   apps -> io -> analysis -> coupling -> {aero, hydro, structure, control, mooring} -> core
 #   apps -> post -> core   (time-series post-processing)
 add_subdirectory(core)
 add_subdirectory(hydro)
@@ -85,6 +85,7 @@ add_subdirectory(mooring)
 add_subdirectory(aero)
 add_subdirectory(control)
 add_subdirectory(coupling)
+add_subdirectory(analysis)
 add_subdirectory(post)
 add_subdirectory(io)
 add_subdirectory(apps)
@@ -101,7 +102,7 @@ set(FOWT_PCH_HEADERS <algorithm> <array> <cmath> <complex> <functional> <map> <m
   <string> <vector> <Eigen/Dense>)
 if(FOWT_PCH)
   target_precompile_headers(fowt_core PRIVATE ${FOWT_PCH_HEADERS})
-  foreach(lib fowt_hydro fowt_structure fowt_mooring fowt_aero fowt_control fowt_coupling fowt_post fowt_io)
+  foreach(lib fowt_hydro fowt_structure fowt_mooring fowt_aero fowt_control fowt_coupling fowt_analysis fowt_post fowt_io)
     target_precompile_headers(${lib} REUSE_FROM fowt_core)
   endforeach()
   target_precompile_headers(fowtsim PRIVATE ${FOWT_PCH_HEADERS})

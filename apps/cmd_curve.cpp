@@ -10,7 +10,7 @@
 
 #include "apps/commands.hpp"
 #include "core/error.hpp"
-#include "coupling/power_curve.hpp"
+#include "analysis/power_curve.hpp"
 #include "io/case_file.hpp"
 
 namespace fowt::apps {
@@ -79,7 +79,7 @@ int cmd_curve(const std::vector<std::string>& args) {
       if (!(l > 0.0)) throw InputError("curve: --tsr: tip-speed ratios must be > 0");
     std::vector<double> pr;
     for (double p : pitch) pr.push_back(p * kDegToRad);
-    const auto m = coupling::aero_map(lc.system, rpm * kRpmToRads, tsr, pr);
+    const auto m = analysis::aero_map(lc.system, rpm * kRpmToRads, tsr, pr);
     std::ofstream f(stem + "_aeromap.csv");
     f << "# fowtsim curve --map: rotor at " << rpm << " rpm, uniform wind, Cp and Ct on pi R_tip^2 (R_tip along the span)\n";
     f << "tsr_-,pitch_deg,wind_m/s,Cp_-,Ct_-,RotPwr_kW,RotThrust_kN\n";
@@ -97,7 +97,7 @@ int cmd_curve(const std::vector<std::string>& args) {
                 m.size(), best, bt, bp, stem.c_str());
     return 0;
   }
-  const auto c = coupling::power_curve(lc.system, winds);
+  const auto c = analysis::power_curve(lc.system, winds);
   std::ofstream f(stem + "_curve.csv");
   f << "# fowtsim curve: steady state of the rotor and its baseline controller, rotor at rest on its tower\n";
   f << "wind_m/s,RotSpeed_rpm,BldPitch_deg,GenPwr_kW,RotPwr_kW,RotThrust_kN,RotTorq_kNm,GenTq_kNm,RtAeroCp_-,RtAeroCt_-,region3\n";

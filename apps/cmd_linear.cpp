@@ -13,11 +13,11 @@
 #include "apps/plot_runner.hpp"
 #include "core/error.hpp"
 #include "core/rotation.hpp"
-#include "coupling/frequency_response.hpp"
-#include "coupling/linear_model.hpp"
-#include "coupling/linear_modes.hpp"
-#include "coupling/linear_screening.hpp"
-#include "coupling/simulation.hpp"
+#include "analysis/frequency_response.hpp"
+#include "analysis/linear_model.hpp"
+#include "analysis/linear_modes.hpp"
+#include "analysis/linear_screening.hpp"
+#include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 
 namespace fowt::apps {
@@ -75,11 +75,11 @@ int cmd_linear(const std::vector<std::string>& args) {
   if (sys.hull.members.empty() && sys.sim.free_dofs != std::array<bool, 6>{false, false, false, false, false, false})
     throw InputError("linear: " + case_path + " has no hull");
   const auto t0 = std::chrono::steady_clock::now();
-  coupling::LinearSetup setup = coupling::linear_setup(sys);
-  coupling::Simulation& sim = *setup.sim;
+  analysis::LinearSetup setup = analysis::linear_setup(sys);
+  analysis::Simulation& sim = *setup.sim;
   const coupling::DynamicState& s0 = setup.state;
   coupling::FloatingPlatform& p = sim.platform();
-  coupling::LinearModel& lm = setup.model;
+  analysis::LinearModel& lm = setup.model;
   const std::vector<std::string>& names = lm.dof_names;
   const int n = lm.n();
 
@@ -96,11 +96,11 @@ int cmd_linear(const std::vector<std::string>& args) {
     std::printf("Rotor held at %.3f rpm, pitch %.3f deg (its operating point)\n", op->rotor_speed_rads * 30.0 / kPi,
                 op->pitch_rad * kRadToDeg);
 
-  coupling::FrequencyResponse fr(p, lm);
-  coupling::DragLinearisationOptions dopt;
+  analysis::FrequencyResponse fr(p, lm);
+  analysis::DragLinearisationOptions dopt;
   dopt.max_iterations = sys.linear.drag_iterations;
   dopt.tolerance = sys.linear.drag_tolerance;
-  const coupling::DragLinearisationResult dr = fr.linearise_drag(sea, dopt);
+  const analysis::DragLinearisationResult dr = fr.linearise_drag(sea, dopt);
   if (!sea.empty())
     std::printf("Drag linearised for the sea (%zu wave system(s)): %d iteration(s), last change %.2g%s\n", sea.size(),
                 dr.iterations, dr.change, dr.converged ? "" : " (NOT converged: raise linear.drag_linearisation.iterations)");
@@ -108,7 +108,7 @@ int cmd_linear(const std::vector<std::string>& args) {
     std::printf("No sea given (environment.waves or linear.sea): drag linearised on the current alone\n");
 
   // Modes.
-  const std::vector<coupling::LinearMode> modes = coupling::linear_modes(lm);
+  const std::vector<analysis::LinearMode> modes = analysis::linear_modes(lm);
   {
     std::ofstream f(stem + "_linear_modes.csv");
     f << "mode,frequency_Hz,period_s,damped_period_s,damping_ratio,dominant";
@@ -139,7 +139,7 @@ int cmd_linear(const std::vector<std::string>& args) {
     f << '\n';
     for (double h : hd)
       for (double om : w) {
-        const coupling::VecXc X = fr.response(om, h);
+        const analysis::VecXc X = fr.response(om, h);
         f << h * kRadToDeg << ',' << om / (2.0 * kPi) << ',' << 2.0 * kPi / om;
         for (int j = 0; j < n; ++j) {
           const double sc = rotational(names[static_cast<std::size_t>(j)]) ? kRadToDeg : 1.0;

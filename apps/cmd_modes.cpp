@@ -16,7 +16,7 @@
 #include "apps/commands.hpp"
 #include "core/eigenproblems.hpp"
 #include "core/error.hpp"
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 
 namespace fowt::apps {
@@ -149,7 +149,7 @@ int cmd_modes(const std::vector<std::string>& args) {
   sys.sim.initial_velocity.setZero();
   sys.sim.initial_tower_fa_m = sys.sim.initial_tower_ss_m = 0.0;
   sys.sim.t_end_s = sys.sim.dt_s;
-  coupling::Simulation sim(sys);
+  analysis::Simulation sim(sys);
   fs::create_directories(out_dir);
   const std::string stem = (fs::path(out_dir) / fs::path(case_path).stem()).string();
   std::printf("fowtsim modes: %s\n\n", case_path.c_str());

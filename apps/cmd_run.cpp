@@ -7,7 +7,7 @@
 
 #include "apps/commands.hpp"
 #include "core/error.hpp"
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 #include "io/openfast_out.hpp"
 
@@ -61,7 +61,7 @@ void progress_bar(double f) {
 int cmd_check(const std::vector<std::string>& args) {
   const RunArgs a = parse(args, "check");
   const io::LoadedCase c = io::load_case(a.case_path, a.overrides);
-  coupling::Simulation sim(c.system);
+  analysis::Simulation sim(c.system);
   std::printf("%s: valid (%zu hull members, %zu output channels)\n", a.case_path.c_str(),
               c.system.hull.members.size(), sim.channels().size());
   return 0;
@@ -70,7 +70,7 @@ int cmd_check(const std::vector<std::string>& args) {
 int cmd_run(const std::vector<std::string>& args) {
   const RunArgs a = parse(args, "run");
   const io::LoadedCase c = io::load_case(a.case_path, a.overrides);
-  coupling::Simulation sim(c.system);
+  analysis::Simulation sim(c.system);
   std::error_code ec;
   fs::create_directories(a.out_dir, ec);
   if (ec) throw InputError("run: cannot create output directory " + a.out_dir + ": " + ec.message());
@@ -83,7 +83,7 @@ int cmd_run(const std::vector<std::string>& args) {
   io::OpenFastOutWriter writer(out_path, title);
   const bool bar = !a.quiet && isatty(fileno(stderr));
   if (!a.quiet) sim.on_event([](const std::string& e) { std::fprintf(stderr, "\nfowtsim: event: %s\n", e.c_str()); });
-  coupling::RunSummary s;
+  analysis::RunSummary s;
   try {
     s = sim.run(writer, bar ? std::function<void(double)>(progress_bar) : std::function<void(double)>());
   } catch (const NumericalError& e) {

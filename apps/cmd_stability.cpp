@@ -13,8 +13,8 @@
 #include "apps/plot_runner.hpp"
 #include "core/error.hpp"
 #include "core/rotation.hpp"
-#include "coupling/stability.hpp"
-#include "coupling/stability_wind.hpp"
+#include "analysis/stability.hpp"
+#include "analysis/stability_wind.hpp"
 #include "coupling/assembly.hpp"
 #include "io/case_file.hpp"
 
@@ -67,10 +67,10 @@ int cmd_stability(const std::vector<std::string>& args) {
   sum << head
       << "condition,axis_deg,displacement_t,gm_m,equilibrium_heel_deg,wind_mps,wind_heel_deg,second_intercept_deg,"
          "vanishing_deg,range_deg,downflooding_deg,curve_end_deg,area_righting_MNm_rad,area_heeling_MNm_rad,area_ratio,criterion\n";
-  const bool has_windage = coupling::has_wind_heeling(sys);
-  for (const coupling::StabilityCondition& c : coupling::stability_conditions(*p)) {
+  const bool has_windage = analysis::has_wind_heeling(sys);
+  for (const analysis::StabilityCondition& c : analysis::stability_conditions(*p)) {
     try {
-      const RigidMotion eq = coupling::free_floating_equilibrium(*p, c);
+      const RigidMotion eq = analysis::free_floating_equilibrium(*p, c);
       const Vec3 e = euler_from_rotation(eq.orientation);
       std::printf("%s: equilibrium heave %.4f m, roll %.3f deg, pitch %.3f deg (heel %.3f deg)\n", c.name.c_str(),
                   eq.position_m.z(), deg(e(0)), deg(e(1)), deg(std::acos(std::clamp(eq.orientation(2, 2), -1.0, 1.0))));
@@ -79,13 +79,13 @@ int cmd_stability(const std::vector<std::string>& args) {
     }
     const double wind = c.name == "intact" ? o.wind_intact_ms : o.wind_damaged_ms;
     for (double axis : o.axes_rad) {
-      const coupling::HeelingMoment hm = has_windage ? coupling::wind_heeling_moment(sys, *p, wind) : coupling::HeelingMoment{};
-      const coupling::GzCurve curve = coupling::gz_curve(*p, c, axis, o, hm);
+      const analysis::HeelingMoment hm = has_windage ? analysis::wind_heeling_moment(sys, *p, wind) : analysis::HeelingMoment{};
+      const analysis::GzCurve curve = analysis::gz_curve(*p, c, axis, o, hm);
       for (const auto& pt : curve.points)
         gz << c.name << "," << num(deg(axis)) << "," << num(deg(pt.heel_rad)) << "," << num(pt.gz_m) << ","
            << num(pt.righting_moment_Nm / 1e6) << "," << num(pt.heeling_moment_Nm / 1e6) << "," << num(pt.heave_m) << ","
            << num(deg(pt.trim_rad)) << "," << num(pt.downflooding_freeboard_m) << "\n";
-      const coupling::GzSummary& s = curve.summary;
+      const analysis::GzSummary& s = curve.summary;
       const bool judged = has_windage && std::isfinite(s.area_ratio);
       sum << c.name << "," << num(deg(axis)) << "," << num(s.displacement_kg / 1000) << "," << num(s.gm_m) << ","
           << num(deg(s.equilibrium_heel_rad)) << "," << (has_windage ? num(wind) : "") << "," << num(deg(s.wind_heel_rad)) << ","

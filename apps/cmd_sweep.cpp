@@ -29,8 +29,8 @@
 #include "apps/sweep_study.hpp"
 #include "apps/sweep_summary.hpp"
 #include "core/error.hpp"
-#include "coupling/linear_screening.hpp"
-#include "coupling/simulation.hpp"
+#include "analysis/linear_screening.hpp"
+#include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 #include "io/hdf5_table.hpp"
 #include "io/openfast_out.hpp"
@@ -60,7 +60,7 @@ std::string num(double v) {
 
 StageResult linear_stage(const coupling::SystemDefinition& sys) {
   StageResult r;
-  const coupling::LinearScreening s = coupling::screen_linear(sys);
+  const analysis::LinearScreening s = analysis::screen_linear(sys);
   const char* dofs[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (int d = 0; d < 6; ++d) r.metrics.push_back({std::string("period_") + dofs[d] + "_s", s.period_s[static_cast<std::size_t>(d)]});
   for (int d = 0; d < 6; ++d) {
@@ -107,7 +107,7 @@ StageResult time_domain_stage(coupling::SystemDefinition sys, const StudyDefinit
     for (const auto& c : st.td_channels)
       if (c != "Time" && !(regular && c == "Wave1Elev")) sys.out.channels.push_back(c);
   }
-  coupling::Simulation sim(sys);
+  analysis::Simulation sim(sys);
   MemorySink out;
   sim.run(out);
   if (!keep_out.empty()) {  // the run's .out, for `fowtsim stats --exceedance`, psd, plots

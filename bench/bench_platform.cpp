@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "coupling/assembly.hpp"
 #include "mooring/lumped_mass_mooring.hpp"
 #include "io/case_file.hpp"
@@ -37,10 +37,10 @@ int main(int argc, char** argv) {
   def.out.decimation = 1000000;  // output cost is not the subject here
 
   const auto t_setup = Clock::now();
-  coupling::Simulation sim(def);
+  analysis::Simulation sim(def);
   const double setup_s = std::chrono::duration<double>(Clock::now() - t_setup).count();
   NullSink sink;
-  const coupling::RunSummary s = sim.run(sink);
+  const analysis::RunSummary s = sim.run(sink);
   const double per_step_us = 1e6 * s.wall_s / static_cast<double>(s.stats.steps);
   // Dynamic lines in the run: their work per step (trial integrations, commits reusing the last trial).
   std::string lines_work;

@@ -16,13 +16,17 @@
 #include "coupling/module_wave_drift.hpp"
 #include "coupling/module_windage.hpp"
 #include "coupling/mooring_wave_kinematics.hpp"
-#include "coupling/slender_drift.hpp"
 #include "mooring/linear_mooring.hpp"
 #include "mooring/lumped_mass_mooring.hpp"
 #include "mooring/mooring_definition.hpp"
 #include "mooring/quasi_static_mooring.hpp"
 
 namespace fowt::coupling {
+
+bool tabulated_kinematics(const SystemDefinition& def, std::size_t n_components) {
+  return n_components > 0 && (def.sim.wave_kinematics == WaveKinematicsMode::cached ||
+                              (def.sim.wave_kinematics == WaveKinematicsMode::automatic && n_components > 4));
+}
 
 double wave_table_step(const std::vector<hydro::WaveComponent>& components) {
   double wmax = 0.0;
@@ -40,12 +44,6 @@ RigidMotion initial_pose(const SystemDefinition& def) {
   pose.position_m = d.head<3>();
   pose.orientation = rotation_from_euler(d(3), d(4), d(5));
   return pose;
-}
-
-/// Whether the hull reads the incident waves from a table (HydroDyn WaveDisp = 0) or sums them.
-bool tabulated_kinematics(const SystemDefinition& def, std::size_t n_components) {
-  return n_components > 0 && (def.sim.wave_kinematics == WaveKinematicsMode::cached ||
-                              (def.sim.wave_kinematics == WaveKinematicsMode::automatic && n_components > 4));
 }
 
 std::shared_ptr<const hydro::WaveKinematicsCache> kinematics_table(const SystemDefinition& def, const hydro::Hull& hull,
@@ -145,20 +143,6 @@ System build_system(const SystemDefinition& def, const BuildOptions& options) {
   if (def.windage)
     p.add(std::make_unique<WindageModule>(std::make_shared<const aero::Windage>(*def.windage), wind, def.sea.mean_level_m));
   return sys;
-}
-
-SystemDefinition resolve_model_stages(const SystemDefinition& def) {
-  if (!def.slender_drift || def.wave_drift || def.wave_drift_qtf) return def;
-  // The slender-body coefficients for this sea's headings (still water: none, the loads are zero;
-  // the drift and its channels are there all the same, as with a QTF file).
-  SystemDefinition out = def;
-  const std::vector<hydro::WaveComponent> components = hydro::discretise(def.waves, def.sea, def.wave_discretisation);
-  out.wave_drift = components.empty()
-                       ? hydro::DriftCoefficients{}
-                       : slender_body_drift(def, distinct_headings(components),
-                                            !tabulated_kinematics(def, components.size()));
-  out.slender_drift.reset();
-  return out;
 }
 
 }  // namespace fowt::coupling

@@ -27,19 +27,18 @@ struct System {
 };
 
 /// Builds every model of `def` once. The stages that need a model first (the slender-body drift's
-/// RAOs: resolve_model_stages) must have run. Throws InputError for what only the models check.
+/// RAOs: analysis/model_stages.hpp) must have run. Throws InputError for what only the models check.
 System build_system(const SystemDefinition& def, const BuildOptions& options = {});
-
-/// The definition with the stages that need a built model resolved into data: the slender-body
-/// drift (`platform.wave_drift: {source: slender_body}`) computed from the linear model of the
-/// system without it, into mean-drift coefficients for the sea's headings. A definition without
-/// such a stage comes back unchanged.
-SystemDefinition resolve_model_stages(const SystemDefinition& def);
 
 /// The mooring of `def` with both fluid hooks of lumped-mass lines wired: the current always, the
 /// incident waves (`waves`, ramped as the hull's) when the lines ask for them. Null for none.
 std::unique_ptr<mooring::MooringModel> build_mooring(const SystemDefinition& def,
                                                      std::shared_ptr<const hydro::WaveField> waves = nullptr);
+
+/// Whether the hull reads the incident waves of a sea of `n_components` from a table (HydroDyn
+/// WaveDisp = 0: `simulation.wave_kinematics: cached`, or automatic with more than 4 components)
+/// or sums them at each strip's position.
+bool tabulated_kinematics(const SystemDefinition& def, std::size_t n_components);
 
 /// The time step of the tables over a run of a sea's kinematics and drift loads: a tenth of the
 /// shortest wave period, at most 0.25 s; 1 s without waves.

@@ -1,7 +1,7 @@
 # Case files (YAML -> validated model description) and output writers.
 file(GLOB FOWT_IO_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(fowt_io STATIC ${FOWT_IO_SRC})
-target_link_libraries(fowt_io PUBLIC fowt_coupling yaml-cpp)
+target_link_libraries(fowt_io PUBLIC fowt_analysis yaml-cpp)
 # HDF5 (optional, CMakeLists.txt at the top): only hdf5_table.cpp uses it.
 if(FOWT_HAVE_HDF5)
   target_link_libraries(fowt_io PRIVATE fowt_hdf5)

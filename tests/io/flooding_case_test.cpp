@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "core/rotation.hpp"
-#include "coupling/simulation.hpp"
-#include "coupling/stability.hpp"
+#include "analysis/simulation.hpp"
+#include "analysis/stability.hpp"
 #include "coupling/assembly.hpp"
 #include "io/case_file.hpp"
 #include "support/box_barge.hpp"
@@ -55,9 +55,9 @@ TEST(FloodingCase, PostFloodingMeanMatchesTheStaticFloodedEquilibrium) {
       "  additional:\n"
       "    damping: [[0,0,0,0,0,0],[0,0,0,0,0,0],[0,0,2e6,0,0,0],[0,0,0,3e8,0,0],[0,0,0,0,3e9,0],[0,0,0,0,0,0]]\n";
   io::LoadedCase lc = io::load_case_text(BoxBarge::yaml(damping + wing(0.6), sim), "barge.yaml");
-  coupling::Simulation run(lc.system);
+  analysis::Simulation run(lc.system);
   test::CaptureSink out;
-  const coupling::RunSummary sum = run.run(out);
+  const analysis::RunSummary sum = run.run(out);
   ASSERT_FALSE(sum.event_log.empty());
   EXPECT_EQ(sum.event_log.front().kind, "damage");
   EXPECT_NEAR(sum.event_log.front().time_s, 20.0, 1e-9);
@@ -77,9 +77,9 @@ TEST(FloodingCase, PostFloodingMeanMatchesTheStaticFloodedEquilibrium) {
   m /= n;
   // The static reference: the damaged condition (the wing open to the sea), free floating.
   const auto p = coupling::build_system(lc.system, {.waves = false}).platform;
-  const auto cond = coupling::stability_conditions(*p);
+  const auto cond = analysis::stability_conditions(*p);
   ASSERT_EQ(cond.size(), 2u);
-  const RigidMotion eq = coupling::free_floating_equilibrium(*p, cond[1]);
+  const RigidMotion eq = analysis::free_floating_equilibrium(*p, cond[1]);
   const double roll_ref = euler_from_rotation(eq.orientation)(0) / kDegToRad;  // PtfmRoll's convention
   const double water_ref = 1025.0 * p->flooding()->compartments()[0].volume_below(eq, 0.0);
   std::printf("run, last 100 s: heave %.4f m, roll %.4f deg, water %.1f t; static: heave %.4f m, roll %.4f deg, water %.1f t\n",
@@ -102,7 +102,7 @@ TEST(FloodingCase, ClosedOpeningLeavesTheIntactRunUnchanged) {
   };
   io::LoadedCase intact = io::load_case_text(with_sea(""), "intact.yaml");
   io::LoadedCase damaged = io::load_case_text(with_sea(wing(0.0, 5.0)), "damaged.yaml");
-  coupling::Simulation s1(intact.system), s2(damaged.system);
+  analysis::Simulation s1(intact.system), s2(damaged.system);
   test::CaptureSink o1, o2;
   s1.run(o1);
   s2.run(o2);

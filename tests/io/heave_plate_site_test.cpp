@@ -13,7 +13,7 @@
 #include "core/error.hpp"
 #include "coupling/assembly.hpp"
 #include "core/rotation.hpp"
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 #include "io/elastodyn_tower.hpp"
 #include "io/semi_generator.hpp"
@@ -268,7 +268,7 @@ TEST(HeavePlateSite, EachDesignFloatsAtTheTide) {
       keel = std::min({keel, mb.end_a_m.z(), mb.end_b_m.z()});
       if (mb.name.rfind("Upper Column", 0) == 0) top = std::max({top, mb.end_a_m.z(), mb.end_b_m.z()});
     }
-    coupling::Simulation sim(c.system);
+    analysis::Simulation sim(c.system);
     ASSERT_TRUE(sim.equilibrium().has_value());
     const VecX& q = *sim.equilibrium();
     const Vec3 euler = euler_from_rotation(Eigen::Quaterniond(q(3), q(4), q(5), q(6)).normalized().toRotationMatrix());

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 #include "mooring/quasi_static_mooring.hpp"
 #include "support/capture_sink.hpp"
@@ -47,9 +47,9 @@ TEST(LineBreak, MeanOffsetMovesToTheRemainingLinesEquilibrium) {
          "simulation: {dt: 0.1, t_end: 1500, dofs: [surge], initial: {surge: -5}}\n"
          "outputs: {channels: [Time, PtfmSurge, FAIRTEN1, FAIRTEN2, LINEBRK2]}\n";
   const io::LoadedCase lc = io::load_case((dir / "break.yaml").string());
-  coupling::Simulation sim(lc.system);
+  analysis::Simulation sim(lc.system);
   test::CaptureSink out;
-  const coupling::RunSummary sum = sim.run(out);
+  const analysis::RunSummary sum = sim.run(out);
   ASSERT_EQ(sum.events.size(), 1u);
   EXPECT_NE(sum.events[0].find("line 2 broke"), std::string::npos) << sum.events[0];
 

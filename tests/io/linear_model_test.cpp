@@ -6,11 +6,11 @@
 #include <cmath>
 #include <complex>
 
-#include "coupling/frequency_response.hpp"
+#include "analysis/frequency_response.hpp"
 #include "coupling/assembly.hpp"
-#include "coupling/linear_model.hpp"
-#include "coupling/linear_modes.hpp"
-#include "coupling/simulation.hpp"
+#include "analysis/linear_model.hpp"
+#include "analysis/linear_modes.hpp"
+#include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 #include "support/capture_sink.hpp"
 
@@ -64,20 +64,20 @@ TEST(LinearModel, HeaveCylinderMatchesClosedForm) {
   const io::LoadedCase c = io::load_case_text(cylinder_case("", 0.0), "cylinder.yaml");
   coupling::SystemDefinition sys = c.system;
   sys.sim.equilibrium = true;
-  coupling::Simulation sim(sys);
+  analysis::Simulation sim(sys);
   const coupling::DynamicState s0 = sim.initial_state();
-  coupling::LinearModel lm = coupling::linearise_system(sim.platform(), s0.q, s0.v);
+  analysis::LinearModel lm = analysis::linearise_system(sim.platform(), s0.q, s0.v);
   ASSERT_EQ(lm.n(), 1);
   EXPECT_NEAR(lm.M(0, 0), kMass + kAddedMass, 1e-9 * kMass);
   EXPECT_NEAR(lm.K(0, 0), kRho * kG * kArea, 1e-6 * kRho * kG * kArea);  // C33 = rho g A_wp
 
-  const std::vector<coupling::LinearMode> modes = coupling::linear_modes(lm);
+  const std::vector<analysis::LinearMode> modes = analysis::linear_modes(lm);
   ASSERT_EQ(modes.size(), 1u);
   const double wn = std::sqrt(kRho * kG * kArea / (kMass + kAddedMass));
   EXPECT_NEAR(modes[0].natural_frequency_hz, wn / (2 * M_PI), 1e-6 * wn);
   EXPECT_NEAR(modes[0].damping_ratio, 0.0, 1e-9);
 
-  coupling::FrequencyResponse fr(sim.platform(), lm);
+  analysis::FrequencyResponse fr(sim.platform(), lm);
   for (double T : {60.0, 20.0, 12.0, 8.0, 6.0, 4.0}) {
     const double w = 2 * M_PI / T;
     const std::complex<double> X = fr.response(w, 0.0)(0);
@@ -100,10 +100,10 @@ TEST(LinearModel, RegularWaveDragLinearisationAtResonance) {
   coupling::SystemDefinition sys = c.system;
   sys.sim.equilibrium = true;
   const auto sea = sys.waves;
-  coupling::Simulation sim(sys);
+  analysis::Simulation sim(sys);
   const coupling::DynamicState s0 = sim.initial_state();
-  coupling::LinearModel lm = coupling::linearise_system(sim.platform(), s0.q, s0.v);
-  coupling::FrequencyResponse fr(sim.platform(), lm);
+  analysis::LinearModel lm = analysis::linearise_system(sim.platform(), s0.q, s0.v);
+  analysis::FrequencyResponse fr(sim.platform(), lm);
   const auto res = fr.linearise_drag(sea, {200, 1e-10, 0.5, 200});
   EXPECT_TRUE(res.converged);
   const std::complex<double> X = fr.response(wn, 0.0)(0);
@@ -147,7 +147,7 @@ TEST(LinearModel, TimeDomainCylinderHeaveMatchesClosedForm) {
     sys.out.channels = {"Time", "PtfmHeave"};
     // No damping: the start transient at the natural period never decays; an exact sine start
     // is not needed: fit the wave frequency by least squares over whole periods after the ramp.
-    coupling::Simulation sim(sys);
+    analysis::Simulation sim(sys);
     test::CaptureSink sink;
     sim.run(sink);
     const double w = 2 * M_PI / T, wn = std::sqrt(kRho * kG * kArea / (kMass + kAddedMass));
@@ -186,7 +186,7 @@ TEST(LinearModel, HeeledEquilibriumOfAnOffCentreMassMatchesTheWallSidedFormula) 
   const double dy = 0.1;
   sys.masses[0].cog_m.y() += dy;
   sys.sim.equilibrium = true;
-  coupling::Simulation sim(sys);
+  analysis::Simulation sim(sys);
   ASSERT_TRUE(sim.equilibrium().has_value());
   const VecX& q = *sim.equilibrium();
   const Eigen::Quaterniond qt(q(3), q(4), q(5), q(6));

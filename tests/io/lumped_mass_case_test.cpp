@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "coupling/assembly.hpp"
 #include "io/case_file.hpp"
 #include "mooring/lumped_mass_mooring.hpp"
@@ -23,7 +23,7 @@ TEST(LumpedMassCase, NodeChannelsFollowAnchorAndFairlead) {
   io::LoadedCase lc = io::load_case(std::string(FOWT_SOURCE_DIR) + "/cases/oc4/free_decay_surge_lumped.yaml");
   lc.system.sim.t_end_s = 5.0;
   lc.system.out.channels = {"Time", "PtfmSurge", "PtfmPitch", "L2N0PX", "L2N0PZ", "L2N20PX", "L2N20PZ", "FAIRTEN2", "PtfmHeave"};
-  coupling::Simulation sim(lc.system);
+  analysis::Simulation sim(lc.system);
   test::CaptureSink out;
   sim.run(out);
   for (const auto& r : out.rows) {
@@ -60,7 +60,7 @@ TEST(LumpedMassCase, TwinHullThreeSegmentLinesRun) {
     const double k = 4.40e11 / 62.5, mass = 10.948 * 62.5;
     EXPECT_NEAR(lm->line(0).substep_s(), 0.9 * 2.0 / std::sqrt(4.0 * k / mass), 1e-9);
   }
-  coupling::Simulation sim(lc.system);
+  analysis::Simulation sim(lc.system);
   test::CaptureSink out;
   sim.run(out);
   ASSERT_GE(out.rows.size(), 40u);
@@ -105,7 +105,7 @@ TEST(LumpedMassCase, WavesOptionPutsTheWaveOnTheLines) {
   std::vector<std::vector<double>> runs;
   for (const std::string w : {"  waves: true\n", "  waves: false\n", ""}) {
     io::LoadedCase lc = io::load_case_text(text(w), "waves.yaml");
-    coupling::Simulation sim(lc.system);
+    analysis::Simulation sim(lc.system);
     const auto* lm = dynamic_cast<const mooring::LumpedMassMooring*>(sim.platform().mooring());
     ASSERT_NE(lm, nullptr);
     EXPECT_EQ(lm->line(1).has_wave_kinematics(), w == "  waves: true\n");

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "hydro/hull.hpp"
 #include "io/case_file.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 #include "support/capture_sink.hpp"
 
@@ -16,7 +16,7 @@ namespace {
 
 test::CaptureSink run(coupling::SystemDefinition def) {
   test::CaptureSink c;
-  coupling::Simulation sim(def);
+  analysis::Simulation sim(def);
   sim.run(c);
   return c;
 }

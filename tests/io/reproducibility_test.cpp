@@ -2,7 +2,7 @@
 // build; another seed gives another sea.
 #include <gtest/gtest.h>
 
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 #include "support/capture_sink.hpp"
 
@@ -15,7 +15,7 @@ std::vector<std::vector<double>> run(std::uint64_t seed) {
   lc.system.wave_discretisation.repeat_period_s = 600.0;
   lc.system.wave_discretisation.seed = seed;
   test::CaptureSink c;
-  coupling::Simulation sim(lc.system);
+  analysis::Simulation sim(lc.system);
   sim.run(c);
   return c.rows;
 }

@@ -11,8 +11,8 @@
 #include <fstream>
 #include <string>
 
-#include "coupling/simulation.hpp"
-#include "coupling/slender_drift.hpp"
+#include "analysis/simulation.hpp"
+#include "analysis/slender_drift.hpp"
 #include "hydro/dispersion.hpp"
 #include "io/case_file.hpp"
 #include "io/wamit_qtf.hpp"
@@ -57,13 +57,13 @@ TEST(SlenderDriftCase, Oc4MeanSurgeDriftAgainstWamit) {
   coupling::SystemDefinition sys = oc4_case(dir, freqs).system;
   const double rhog = sys.sea.density_kgm3 * sys.sea.gravity_ms2;
   // (a) The case's hull (plain Morison members, as the time domain).
-  const hydro::DriftCoefficients plain = coupling::slender_body_drift(sys, {0.0}, false);
+  const hydro::DriftCoefficients plain = analysis::slender_body_drift(sys, {0.0}, false);
   // (b) The same with MacCamy-Fuchs on the four columns above the base columns (the diffraction
   //     phase of their inertia load: on a single cylinder 0.8-1.13 x the exact drift for kR <= 1,
   //     tests/hydro/slender_body_drift_test.cpp).
   for (auto& m : sys.hull.members)
     if (m.name == "Main Column" || m.name.rfind("Upper Column", 0) == 0) m.maccamy_fuchs = true;
-  const hydro::DriftCoefficients mcf = coupling::slender_body_drift(sys, {0.0}, false);
+  const hydro::DriftCoefficients mcf = analysis::slender_body_drift(sys, {0.0}, false);
   const auto& P = plain.headings[0];
   const auto& M = mcf.headings[0];
   ASSERT_EQ(P.omega_rads.size(), W.omega_rads.size());
@@ -121,12 +121,12 @@ TEST(SlenderDriftCase, RunsInTheTimeDomainAndIsZeroInStillWater) {
     return io::load_case((dir / name).string());
   };
   const io::LoadedCase waves = write("waves.yaml", ", waves: [{type: regular, height: 2, period: 8}]");
-  coupling::Simulation sim(waves.system);
+  analysis::Simulation sim(waves.system);
   test::CaptureSink out;
   sim.run(out);
   // One regular component: the run sums the field exactly (no cache), so its default terms leave
   // out motion_gradient too (coupling/slender_drift.hpp).
-  const hydro::DriftCoefficients c = coupling::slender_body_drift(waves.system, {0.0}, true);
+  const hydro::DriftCoefficients c = analysis::slender_body_drift(waves.system, {0.0}, true);
   const Vec6 T = hydro::WaveDrift::coefficient(c.headings[0], 2 * kPi / 8.0);
   const auto& last = out.rows.back();
   ASSERT_NE(T(0), 0.0);
@@ -135,7 +135,7 @@ TEST(SlenderDriftCase, RunsInTheTimeDomainAndIsZeroInStillWater) {
   EXPECT_NEAR(last[3], T(4), 1e-9 * std::abs(T(4)));
   EXPECT_NE(last[1], 0.0);
   const io::LoadedCase still = write("still.yaml", "");
-  coupling::Simulation sim2(still.system);
+  analysis::Simulation sim2(still.system);
   test::CaptureSink out2;
   sim2.run(out2);
   for (const auto& row : out2.rows)
@@ -156,7 +156,7 @@ TEST(SlenderDriftCase, DefaultTermsAreThoseTheStripModelLacks) {
                                      "platform: {file: " << (kOc4 / "oc4_platform.yaml").string()
                                   << ", wave_drift: {source: slender_body, frequencies_hz: [0.1, 0.2]" << t << "}}\n"
                                      "simulation: {dt: 0.05, t_end: 1}\n";
-    return coupling::slender_terms(*io::load_case((dir / "t.yaml").string()).system.slender_drift, exact);
+    return analysis::slender_terms(*io::load_case((dir / "t.yaml").string()).system.slender_drift, exact);
   };
   using T = hydro::SlenderTerm;
   const hydro::SlenderTermSet cached = terms("", false), exact = terms("", true);

@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "coupling/stability.hpp"
-#include "coupling/stability_wind.hpp"
+#include "analysis/stability.hpp"
+#include "analysis/stability_wind.hpp"
 #include "coupling/assembly.hpp"
 #include "io/case_file.hpp"
 #include "support/box_barge.hpp"
@@ -44,9 +44,9 @@ TEST(Stability, IntactBoxGzFollowsTheWallSidedFormula) {
   // Exact for a wall-sided hull until the deck edge immerses (tan phi = 6/10) or the bilge emerges
   // (tan phi = 4/10): phi < 21.8 deg here. GM = 6.3333 m, BM = 8.3333 m.
   auto p = platform("");
-  const auto cond = coupling::stability_conditions(*p);
+  const auto cond = analysis::stability_conditions(*p);
   ASSERT_EQ(cond.size(), 1u);
-  const coupling::GzCurve c = coupling::gz_curve(*p, cond[0], 0.0, fine(20, 5));
+  const analysis::GzCurve c = analysis::gz_curve(*p, cond[0], 0.0, fine(20, 5));
   const double GM = 2.0 + 400.0 / 48.0 - 4.0, BM = 400.0 / 48.0;
   int n = 0;
   for (const auto& pt : c.points) {
@@ -96,10 +96,10 @@ TEST(Stability, FloodedWingCompartmentByLostBuoyancyAndAddedWeight) {
   EXPECT_NEAR(vw * yc, v * (yc - yf), 1e-9 * vw * yc);  // ... and on the heeling moment
 
   auto p = platform(kWing);
-  const auto cond = coupling::stability_conditions(*p);
+  const auto cond = analysis::stability_conditions(*p);
   ASSERT_EQ(cond.size(), 2u);
   ASSERT_EQ(cond[1].name, "damaged");
-  const RigidMotion eq = coupling::free_floating_equilibrium(*p, cond[1]);
+  const RigidMotion eq = analysis::free_floating_equilibrium(*p, cond[1]);
   const double tilt = std::acos(eq.orientation(2, 2));
   std::printf("fowtsim: heel %.4f deg, heave %.5f m\n", tilt / kDegToRad, eq.position_m.z());
   EXPECT_GT(eq.orientation(1, 2), 0.0);  // the body z axis leans to +y: heels towards the damaged side
@@ -111,8 +111,8 @@ TEST(Stability, FloodedWingCompartmentByLostBuoyancyAndAddedWeight) {
   // the body z axis, i.e. cos(phi) times that below the still-water level.
   EXPECT_NEAR(eq.position_m.z(), -(dT + (0 - yf) * std::tan(phi_lb)) * std::cos(phi_lb), 1e-5);
   // Initial GM of the damaged condition: the GZ slope at upright (lost-buoyancy displacement V).
-  coupling::StabilityCondition dam = cond[1];
-  const coupling::GzCurve c = coupling::gz_curve(*p, dam, 0.0, fine(0.5, 0.25));
+  analysis::StabilityCondition dam = cond[1];
+  const analysis::GzCurve c = analysis::gz_curve(*p, dam, 0.0, fine(0.5, 0.25));
   double slope = NAN;
   for (std::size_t i = 0; i + 1 < c.points.size(); ++i)
     if (c.points[i].heel_rad <= 0 && c.points[i + 1].heel_rad > 0)
@@ -133,8 +133,8 @@ TEST(Stability, FreeSurfaceCorrectionIsIOverV) {
       "    - {name: tank, shape: rectangular, end_a: [-10, 0, -2], end_b: [10, 0, -2], width: 10, height: 4,\n"
       "       initial_fill: {volume: 400}}\n";
   auto p = platform(tank);
-  const auto cond = coupling::stability_conditions(*p);
-  const coupling::GzCurve c = coupling::gz_curve(*p, cond[0], 0.0, fine(0.5, 0.25));
+  const auto cond = analysis::stability_conditions(*p);
+  const analysis::GzCurve c = analysis::gz_curve(*p, cond[0], 0.0, fine(0.5, 0.25));
   double slope = NAN;
   for (std::size_t i = 0; i + 1 < c.points.size(); ++i)
     if (c.points[i].heel_rad <= 0 && c.points[i + 1].heel_rad > 0)
@@ -161,15 +161,15 @@ TEST(Stability, WindHeelingMomentIsTheDragTimesTheLeverToTheLateralResistance) {
   static io::LoadedCase lc;
   lc = io::load_case_text(BoxBarge::yaml(deck), "barge.yaml");
   auto p = coupling::build_system(lc.system, {.waves = false}).platform;
-  ASSERT_TRUE(coupling::has_wind_heeling(lc.system));
+  ASSERT_TRUE(analysis::has_wind_heeling(lc.system));
   const double V = 51.44, F = 0.5 * 1.225 * 200.0 * V * V;
-  const auto hm = coupling::wind_heeling_moment(lc.system, *p, V);
+  const auto hm = analysis::wind_heeling_moment(lc.system, *p, V);
   EXPECT_NEAR(hm(RigidMotion{}, Vec3::UnitX()), F * 12.0, 1e-6 * F * 12.0);
   // The curve and its measures: the wind heel of a wall-sided box, RM(phi) = HM(phi); upright GM
   // 6.33 m, so about HM / (rho g V GM) = 0.0127 rad; the area ratio far above 1.3.
   coupling::StabilityOptions o = fine(40, 0.5);
-  const auto cond = coupling::stability_conditions(*p);
-  const coupling::GzCurve c = coupling::gz_curve(*p, cond[0], 0.0, o, hm);
+  const auto cond = analysis::stability_conditions(*p);
+  const analysis::GzCurve c = analysis::gz_curve(*p, cond[0], 0.0, o, hm);
   const double small_angle = F * 12.0 / (1025.0 * 9.80665 * 4800.0 * (2.0 + 400.0 / 48.0 - 4.0));
   EXPECT_NEAR(c.summary.wind_heel_rad, small_angle, 0.03 * small_angle);
   EXPECT_TRUE(c.summary.criterion_met);

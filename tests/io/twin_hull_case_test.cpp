@@ -20,7 +20,7 @@
 
 #include "coupling/output_sink.hpp"
 #include "coupling/assembly.hpp"
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "hydro/hull.hpp"
 #include "io/case_file.hpp"
 #include "structure/mass_properties.hpp"
@@ -196,7 +196,7 @@ TEST(TwinHullCase, HeaveFreeDecayPeriod) {
   const double t_expect = 2.0 * kPi * std::sqrt((mp.mass_kg + a33) / c33);
 
   const auto t0 = std::chrono::steady_clock::now();
-  coupling::Simulation sim(c.system);
+  analysis::Simulation sim(c.system);
   MemorySink sink;
   sim.run(sink);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -16,7 +16,7 @@
 #include <functional>
 #include <unistd.h>
 
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "hydro/drift_qtf.hpp"
 #include "hydro/sea_state.hpp"
 #include "hydro/wave_drift.hpp"
@@ -205,7 +205,7 @@ TEST(WaveDriftFull, CaseLevelRunAndBadInput) {
   // 10,052 x 4.06066 N (marin_semi.12d).
   {
     const io::LoadedCase lc = io::load_case(write_case("ok.yaml", regular, "{qtf: " + kQtf + ", method: full}", 20.0));
-    coupling::Simulation sim(lc.system);
+    analysis::Simulation sim(lc.system);
     test::CaptureSink out;
     sim.run(out);
     EXPECT_NEAR(out.rows.back()[1], kRhoG * 4.06066, 1e-9 * kRhoG);
@@ -225,7 +225,7 @@ TEST(WaveDriftFull, CaseLevelRunAndBadInput) {
   {
     const io::LoadedCase lc = io::load_case(write_case("dir.yaml", "{type: regular, height: 2, period: 7.854, direction_deg: 30}",
                                                        "{qtf: " + kQtf + ", method: full}", 10.0));
-    const std::string m = message([&] { coupling::Simulation s(lc.system); });
+    const std::string m = message([&] { analysis::Simulation s(lc.system); });
     has(m, kQtf + " (platform.wave_drift.qtf, method full): no QTF for waves travelling towards 30 deg; the file has the headings 0 deg");
   }
   // An unknown method.

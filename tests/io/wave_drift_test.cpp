@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "hydro/wave_drift.hpp"
 #include "io/case_file.hpp"
 #include "io/wamit_qtf.hpp"
@@ -76,7 +76,7 @@ TEST(WaveDrift, RegularWaveMeanDriftInTheTimeDomain) {
                                        "simulation: {dt: 0.05, t_end: 40, ramp: {type: half_cosine, duration: 10}}\n"
                                        "outputs: {channels: [Time, HydroDriftFxi, HydroDriftFzi, HydroDriftMyi]}\n";
   const io::LoadedCase lc = io::load_case((dir / "drift.yaml").string());
-  coupling::Simulation sim(lc.system);
+  analysis::Simulation sim(lc.system);
   test::CaptureSink out;
   sim.run(out);
   const auto& last = out.rows.back();
@@ -89,7 +89,7 @@ TEST(WaveDrift, RegularWaveMeanDriftInTheTimeDomain) {
                                      "platform: {file: " << (src / "oc4_platform.yaml").string() << ", wave_drift: {qtf: " << kQtf << "}}\n"
                                      "simulation: {dt: 0.05, t_end: 10}\n";
   const io::LoadedCase bad = io::load_case((dir / "bad.yaml").string());
-  EXPECT_THROW(coupling::Simulation s2(bad.system), InputError);
+  EXPECT_THROW(analysis::Simulation s2(bad.system), InputError);
 }
 
 TEST(WaveDrift, KeysBesideASectionFileAreCheckedAsTheCaseFilesOwn) {

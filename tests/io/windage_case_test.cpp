@@ -8,7 +8,7 @@
 
 #include "aero/windage.hpp"
 #include "core/error.hpp"
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 #include "support/capture_sink.hpp"
 
@@ -78,7 +78,7 @@ TEST(WindageCase, SteadyWindDriftsToForceOverStiffness) {
       "column.yaml");
   ASSERT_TRUE(c.system.windage.has_value());
   ASSERT_EQ(c.system.windage->items.size(), 2u);  // the deck and the hull's one member
-  coupling::Simulation sim(c.system);
+  analysis::Simulation sim(c.system);
   test::CaptureSink sink;
   sim.run(sink);
   const double F = 122500.0 + 12250.0;
@@ -96,7 +96,7 @@ TEST(WindageCase, ModuHeightCoefficientIsTheDefault) {
                   "    items:\n"
                   "      - {name: deck, type: block, centre: [0, 0, 20], area: [500, 500, 100], shape_coefficient: 1.0}\n"),
       "column.yaml");
-  coupling::Simulation sim(c.system);
+  analysis::Simulation sim(c.system);
   test::CaptureSink sink;
   sim.run(sink);
   const double F = 1.10 * 122500.0;

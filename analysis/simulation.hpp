@@ -1,6 +1,7 @@
 #pragma once
 /// \file One time-domain run: builds the models from a SystemDefinition (coupling/assembly.hpp),
 /// integrates, writes rows.
+#include "analysis/coupling_types.hpp"
 #include <functional>
 #include <memory>
 #include <string>
@@ -8,12 +9,12 @@
 
 #include "coupling/channels.hpp"
 #include "coupling/control_loop.hpp"
-#include "coupling/steady_operating_point.hpp"
+#include "analysis/steady_operating_point.hpp"
 #include "coupling/floating_platform.hpp"
 #include "coupling/output_sink.hpp"
 #include "coupling/system_definition.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 struct RunSummary {
   double t_reached_s = 0.0;
@@ -66,4 +67,4 @@ class Simulation {
   VecX F_;
 };
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

@@ -5,12 +5,13 @@
 /// The rotor stands at rest on its tower (platform and tower undeflected); the wind is the case's
 /// steady wind profile (shear, direction) scaled to each speed, or uniform if the case's wind is not
 /// steady. Loads are averaged over three azimuths a third of a blade passage apart.
+#include "analysis/coupling_types.hpp"
 #include <vector>
 
-#include "coupling/steady_operating_point.hpp"
+#include "analysis/steady_operating_point.hpp"
 #include "coupling/system_definition.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 struct CurvePoint {
   double wind_ms = 0.0;
@@ -32,4 +33,4 @@ struct AeroMapPoint {
 std::vector<AeroMapPoint> aero_map(const SystemDefinition& sys, double rotor_speed_rads, const std::vector<double>& tsr,
                                    const std::vector<double>& pitch_rad);
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

@@ -1,12 +1,12 @@
-#include "coupling/slender_drift.hpp"
+#include "analysis/slender_drift.hpp"
 
 #include <cmath>
 
-#include "coupling/frequency_response.hpp"
-#include "coupling/linear_screening.hpp"
+#include "analysis/frequency_response.hpp"
+#include "analysis/linear_screening.hpp"
 #include "hydro/slender_body_qtf.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 std::vector<double> distinct_headings(const std::vector<hydro::WaveComponent>& components) {
   std::vector<double> h;
@@ -66,4 +66,4 @@ hydro::DriftCoefficients slender_body_drift(const SystemDefinition& def, const s
   return c;
 }
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

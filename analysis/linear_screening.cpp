@@ -1,11 +1,11 @@
-#include "coupling/linear_screening.hpp"
+#include "analysis/linear_screening.hpp"
 
 #include <cmath>
 
 #include "core/rotation.hpp"
-#include "coupling/linear_modes.hpp"
+#include "analysis/linear_modes.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 LinearSetup linear_setup(SystemDefinition sys) {
   // The equilibrium in calm water with the mean wind and current; no time-domain sea needed.
@@ -92,4 +92,4 @@ LinearScreening screen_linear(const SystemDefinition& sys) {
   return r;
 }
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

@@ -1,4 +1,4 @@
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,10 +10,11 @@
 #include "control/baseline_controller.hpp"
 #include "control/parked_controller.hpp"
 #include "core/rotation.hpp"
-#include "coupling/static_equilibrium.hpp"
+#include "analysis/model_stages.hpp"
+#include "analysis/static_equilibrium.hpp"
 #include "coupling/assembly.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -236,4 +237,4 @@ RunSummary Simulation::run(OutputSink& sink, const std::function<void(double)>& 
   return sum;
 }
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

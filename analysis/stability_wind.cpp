@@ -5,7 +5,7 @@
 /// The lever is measured to the centre of lateral resistance, taken as the centroid of the
 /// underwater hull's area projected on the plane normal to the wind at that attitude (strips of at
 /// most 1 m, each face's silhouette spread over its vertical extent and cut at the water level).
-#include "coupling/stability_wind.hpp"
+#include "analysis/stability_wind.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@
 #include "aero/windage.hpp"
 #include "hydro/compartment.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 namespace {
 
 /// Centre of lateral resistance (global) of the members below `level` at `pose`, wind direction w:
@@ -84,4 +84,4 @@ HeelingMoment wind_heeling_moment(const SystemDefinition& sys, const FloatingPla
   };
 }
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

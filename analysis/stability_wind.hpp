@@ -1,10 +1,11 @@
 #pragma once
 /// \file The wind heeling moment of the stability analysis, from the platform's windage (the same
 /// definition and coefficients as the wind loads on the hull in the time domain).
-#include "coupling/stability.hpp"
+#include "analysis/coupling_types.hpp"
+#include "analysis/stability.hpp"
 #include "coupling/system_definition.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 /// Whether the case defines wind areas on the platform (`platform.windage`).
 bool has_wind_heeling(const SystemDefinition& sys);
@@ -16,4 +17,4 @@ bool has_wind_heeling(const SystemDefinition& sys);
 /// underwater body, the unit floating free of mooring restraint").
 HeelingMoment wind_heeling_moment(const SystemDefinition& sys, const FloatingPlatform& p, double speed_ms);
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

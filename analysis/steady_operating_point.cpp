@@ -1,4 +1,4 @@
-#include "coupling/steady_operating_point.hpp"
+#include "analysis/steady_operating_point.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "core/types.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 namespace {
 
@@ -163,4 +163,4 @@ control::MinPitchSchedule optimal_min_pitch_schedule(const aero::RotorAero& roto
   return s;
 }
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

@@ -3,16 +3,17 @@
 /// setup shared with `fowtsim linear`: the equilibrium in calm water, the linearised system, the
 /// drag linearised for the sea, and from them the natural periods, RAO peaks and significant
 /// responses of the six platform DOFs.
+#include "analysis/coupling_types.hpp"
 #include <array>
 #include <cmath>
 #include <memory>
 #include <vector>
 
-#include "coupling/frequency_response.hpp"
-#include "coupling/linear_model.hpp"
-#include "coupling/simulation.hpp"
+#include "analysis/frequency_response.hpp"
+#include "analysis/linear_model.hpp"
+#include "analysis/simulation.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 /// The system at its calm-water equilibrium (mean wind and current, no waves), linearised.
 struct LinearSetup {
@@ -45,4 +46,4 @@ struct LinearScreening {
 /// spectra every 0.02 rad/s to 2.5 rad/s): significant responses within about 1 % of its values.
 LinearScreening screen_linear(const SystemDefinition& sys);
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

@@ -1,6 +1,6 @@
-#include "coupling/linear_model.hpp"
+#include "analysis/linear_model.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 namespace {
 
@@ -99,4 +99,4 @@ void set_drag_damping(LinearModel& lm, const Mat6& B_drag) {
   lm.B += lm.B_drag;
 }
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

@@ -5,12 +5,13 @@
 /// linear_screening.hpp: the static equilibrium in calm water with the mean wind and current, the
 /// viscous drag linearised for the linear section's sea, else environment.waves), or held fixed at
 /// the reference pose.
+#include "analysis/coupling_types.hpp"
 #include <vector>
 
 #include "coupling/system_definition.hpp"
 #include "hydro/wave_drift.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 /// The terms to sum: those `terms:` names, or, without it, those the time-domain strip model
 /// (hydro/hull.cpp) does not carry already on its instantaneous wetted geometry: all but
@@ -26,4 +27,4 @@ hydro::DriftCoefficients slender_body_drift(const SystemDefinition& def, const s
 /// The distinct directions of a sea's components (within 1e-9 rad), in first-seen order.
 std::vector<double> distinct_headings(const std::vector<hydro::WaveComponent>& components);
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

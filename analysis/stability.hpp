@@ -5,6 +5,7 @@
 /// them (equilibrium heel, range of stability, downflooding angles, the area-ratio criterion).
 /// The same hull, masses and compartments as the time domain; no mooring (the unit "floats free of
 /// mooring restraint", MODU Code 3.2.2); still water.
+#include "analysis/coupling_types.hpp"
 #include <functional>
 #include <string>
 #include <vector>
@@ -12,7 +13,7 @@
 #include "coupling/floating_platform.hpp"
 #include "coupling/stability_options.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 /// A loading condition: water in each compartment. Compartments `open_to_sea` are flooded to the
 /// outside water level at every attitude (a damaged compartment); the others hold `volumes_m3`
@@ -81,4 +82,4 @@ struct GzCurve {
 GzCurve gz_curve(const FloatingPlatform& p, const StabilityCondition& c, double axis_rad, const StabilityOptions& o,
                  const HeelingMoment& wind = {});
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

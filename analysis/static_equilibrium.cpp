@@ -1,4 +1,4 @@
-#include "coupling/static_equilibrium.hpp"
+#include "analysis/static_equilibrium.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "core/rotation.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 namespace {
 
@@ -251,4 +251,4 @@ EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const 
   return r;
 }
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

@@ -7,14 +7,14 @@
 /// RM = -M.a (a couple: the forces balance); GZ = RM / (g Delta) with Delta the structure and the
 /// fixed water (the lost-buoyancy view keeps Delta constant; the added-weight view would divide by
 /// Delta plus the water in open compartments — the righting moment is the same).
-#include "coupling/stability.hpp"
+#include "analysis/stability.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 namespace {
 
 template <int N>
@@ -287,4 +287,4 @@ GzCurve gz_curve(const FloatingPlatform& p, const StabilityCondition& c, double 
   return out;
 }
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

@@ -1,4 +1,4 @@
-#include "coupling/frequency_response.hpp"
+#include "analysis/frequency_response.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "hydro/dispersion.hpp"
 #include "hydro/sea_state.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 namespace {
 
@@ -243,4 +243,4 @@ std::vector<VecX> FrequencyResponse::response_spectra(const std::vector<hydro::W
   return S;
 }
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

@@ -11,9 +11,10 @@
 /// equilibrium without them first, then the loads added in increments of at most 3 deg of platform
 /// rotation each, so that the loaded equilibrium is the one reached from the unloaded pose
 /// (docs/coupling.md).
+#include "analysis/coupling_types.hpp"
 #include "coupling/floating_platform.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 struct EquilibriumResult {
   VecX q;                  ///< equilibrium position vector (rotor azimuth as given)
@@ -27,4 +28,4 @@ struct EquilibriumResult {
 /// equilibrium carries). The increments take at most 8 iterations, the full load at most 25.
 EquilibriumResult static_equilibrium(FloatingPlatform& p, const VecX& q0, const VecX& v0, int max_iterations = 50);
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

@@ -15,13 +15,14 @@
 ///      (RotorCoupling::add_forces: BEM at the perturbed hub motion, gyroscopic terms), averaged over
 ///      three azimuths a third of a blade passage apart; plus B_drag: the hull's viscous drag,
 ///      linearised for a sea state by the frequency-domain model (frequency_response.hpp).
+#include "analysis/coupling_types.hpp"
 #include <string>
 #include <vector>
 
 #include "core/types.hpp"
 #include "coupling/floating_platform.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 struct LinearModel {
   std::vector<int> dofs;                ///< retained DOFs: their index in the platform's velocity vector
@@ -42,4 +43,4 @@ LinearModel linearise_system(FloatingPlatform& p, const VecX& q, const VecX& v);
 /// Replaces the drag share of B by `B_drag` (platform rows/columns, 6x6 about the reference point).
 void set_drag_damping(LinearModel& lm, const Mat6& B_drag);
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

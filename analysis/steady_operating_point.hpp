@@ -14,6 +14,7 @@
 /// power at the minimum speed (HAWCStab2's operational data, Bak et al. 2013 Table 3.5: a scan in
 /// 0.5 deg steps over 20 deg above the minimum pitch, refined by golden section to 1e-6 rad), and the
 /// speed is balanced again at that pitch.
+#include "analysis/coupling_types.hpp"
 #include <functional>
 
 #include "aero/rotor_aero.hpp"
@@ -21,7 +22,7 @@
 #include "aero/wind_field.hpp"
 #include "control/baseline_controller.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 /// What the steady state needs of the controller (HSS quantities).
 struct SteadyControlLaw {
@@ -67,4 +68,4 @@ SteadyOperatingPoint steady_operating_point(const aero::RotorAero& rotor, aero::
 control::MinPitchSchedule optimal_min_pitch_schedule(const aero::RotorAero& rotor, const aero::RotorKinematics& kin,
                                                      const aero::SteadyWindParams& wind, const SteadyControlLaw& law);
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

@@ -1,13 +1,13 @@
-#include "coupling/power_curve.hpp"
+#include "analysis/power_curve.hpp"
 
 #include <memory>
 
 #include "aero/steady_wind.hpp"
 #include "control/baseline_controller.hpp"
 #include "core/error.hpp"
-#include "coupling/simulation.hpp"
+#include "analysis/simulation.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 namespace {
 
@@ -106,4 +106,4 @@ std::vector<AeroMapPoint> aero_map(const SystemDefinition& sys, double rotor_spe
   return map;
 }
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

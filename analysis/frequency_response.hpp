@@ -19,14 +19,15 @@
 ///   (no spectrum) the harmonic (energy-equivalent) form b = 8/(3 pi) c |u_amp| (mu = 0).
 ///   sigma^2 = sum over the wave systems of the integral of S(omega) |u_r(omega, beta)|^2, so B and
 ///   the response are iterated to consistency (fixed point, under-relaxed).
+#include "analysis/coupling_types.hpp"
 #include <complex>
 #include <vector>
 
 #include "coupling/floating_platform.hpp"
-#include "coupling/linear_model.hpp"
+#include "analysis/linear_model.hpp"
 #include "hydro/sea_state.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 using VecXc = Eigen::VectorXcd;
 
@@ -87,4 +88,4 @@ class FrequencyResponse {
   double wave_depth_m_ = 0.0;
 };
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

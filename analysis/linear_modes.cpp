@@ -1,4 +1,4 @@
-#include "coupling/linear_modes.hpp"
+#include "analysis/linear_modes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "core/eigenproblems.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 std::vector<LinearMode> linear_modes(const LinearModel& lm) {
   const int n = lm.n();
@@ -57,4 +57,4 @@ std::vector<LinearMode> linear_modes(const LinearModel& lm) {
   return modes;
 }
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis

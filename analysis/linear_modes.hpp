@@ -5,12 +5,13 @@
 /// omega_n = |lambda|, zeta = -Re(lambda) / |lambda|, damped period 2 pi / Im(lambda). Overdamped
 /// (real) pairs are reported with their two rates. Modes are named by their dominant DOF: the
 /// largest share of kinetic energy |phi_j (M phi)_j| (phi the displacement part of the eigenvector).
+#include "analysis/coupling_types.hpp"
 #include <string>
 #include <vector>
 
-#include "coupling/linear_model.hpp"
+#include "analysis/linear_model.hpp"
 
-namespace fowt::coupling {
+namespace fowt::analysis {
 
 struct LinearMode {
   double natural_frequency_hz = 0.0;  ///< omega_n / 2 pi
@@ -25,4 +26,4 @@ struct LinearMode {
 /// stiffness, omega_n ~ 0, are left out).
 std::vector<LinearMode> linear_modes(const LinearModel& lm);
 
-}  // namespace fowt::coupling
+}  // namespace fowt::analysis
