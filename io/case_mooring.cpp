@@ -89,34 +89,22 @@ bool semi_fairleads(const Node& at, const std::string& key, const CaseContext& c
   return true;
 }
 
-}  // namespace
+/// `model: linear`: a 6 x 6 stiffness and preload.
+void read_linear_mooring(const Node& n, coupling::SystemDefinition& sys) {
+  n.allow_only({"model", "stiffness", "preload"});
+  const Mat6 K = n.mat6("stiffness");
+  Vec6 f0 = Vec6::Zero();
+  if (n.has("preload")) {
+    const auto p = n.numbers("preload");
+    if (p.size() != 6) n.error_at("preload", "expected 6 numbers [Fx, Fy, Fz, Mx, My, Mz] in N, N m");
+    else for (int i = 0; i < 6; ++i) f0(i) = p[static_cast<std::size_t>(i)];
+  }
+  sys.mooring = mooring::LinearMooringDefinition{K, f0};
+}
 
-void read_mooring(const Node& n, coupling::SystemDefinition& sys, const CaseContext& ctx) {
-  const std::string model = n.choice("model", {"none", "quasi_static", "lumped_mass", "linear"}, "");
-  const mooring::MooringEnvironment env{sys.sea.density_kgm3, sys.sea.gravity_ms2, sys.sea.depth_m};
-  if (model == "none") {
-    n.allow_only({"model"});
-    return;
-  }
-  if (model == "linear") {
-    n.allow_only({"model", "stiffness", "preload"});
-    const Mat6 K = n.mat6("stiffness");
-    Vec6 f0 = Vec6::Zero();
-    if (n.has("preload")) {
-      const auto p = n.numbers("preload");
-      if (p.size() != 6) n.error_at("preload", "expected 6 numbers [Fx, Fy, Fz, Mx, My, Mz] in N, N m");
-      else for (int i = 0; i < 6; ++i) f0(i) = p[static_cast<std::size_t>(i)];
-    }
-    sys.mooring = mooring::LinearMooringDefinition{K, f0};
-    return;
-  }
-  // Quasi-static catenary lines.
-  // Catenary lines, quasi-static or lumped-mass (the same line description; the lumped-mass model
-  // starts from the quasi-static shape).
-  n.allow_only({"model", "line_types", "lines", "spread", "seabed_friction", "n_segments", "element_length", "internal_damping",
-                "seabed_stiffness", "seabed_damping", "relaxation_time", "waves"});
+/// The lumped-mass model's options (its keys are errors for quasi-static lines).
+mooring::LumpedMassOptions read_lumped_options(const Node& n, bool dynamic) {
   mooring::LumpedMassOptions lm;
-  const bool dynamic = model == "lumped_mass";
   if (dynamic) {
     lm.n_segments = static_cast<int>(n.integer("n_segments", lm.n_segments));
     if (lm.n_segments < 1) n.error_at("n_segments", "must be >= 1");
@@ -131,9 +119,12 @@ void read_mooring(const Node& n, coupling::SystemDefinition& sys, const CaseCont
                           "relaxation_time", "waves"})
       if (n.has(k)) n.error_at(k, "applies to `model: lumped_mass` only");
   }
-  const double friction = n.non_negative("seabed_friction", 0.0);
+  return lm;
+}
+
+/// `line_types`: by name.
+std::map<std::string, mooring::LineType> read_line_types(const Node& n) {
   std::map<std::string, mooring::LineType> types;
-  const std::size_t n_errors_before_types = n.errors()->size();
   for (const Node& t : n.child("line_types").sequence()) {
     t.allow_only({"name", "diameter", "mass_per_length", "ea", "cd", "cd_axial", "ca", "ca_axial"});
     mooring::LineType lt;
@@ -148,23 +139,22 @@ void read_mooring(const Node& n, coupling::SystemDefinition& sys, const CaseCont
     if (types.count(lt.name)) t.error_at("name", "line type '" + lt.name + "' defined twice");
     types[lt.name] = lt;
   }
-  const bool types_ok = n.errors()->size() == n_errors_before_types;
-  std::vector<std::string> type_names;
-  for (const auto& kv : types) type_names.push_back(kv.first);
-  const Vec6 d_init = sys.sim.initial_displacement;
+  return types;
+}
+
+/// Checks a line's anchor against the seabed and its fairlead, and whether it reaches its anchor
+/// (length against the anchor-fairlead distance at the initial pose): that shows only once its
+/// catenary is solved, so solve it here, alone, for a message that carries the line's file and
+/// line number (validate_models builds them all again, without).
+struct LineCheck {
+  const coupling::SystemDefinition& sys;
+  mooring::MooringEnvironment env;
   RigidMotion pose0;
-  pose0.position_m = d_init.head<3>();
-  pose0.orientation = rotation_from_euler(d_init(3), d_init(4), d_init(5));
-  const bool env_ok = std::isfinite(env.depth_m) && env.depth_m > 0.0 && std::isfinite(env.water_density_kgm3) &&
-                      env.water_density_kgm3 > 0.0 && std::isfinite(env.gravity_ms2) && env.gravity_ms2 > 0.0 &&
-                      d_init.allFinite();
-  const LineReader reader{types, type_names, dynamic, friction};
-  // Checks a line's anchor against the seabed and its fairlead, and whether it reaches its anchor
-  // (length against the anchor-fairlead distance at the initial pose): that shows only once its
-  // catenary is built, so build it here, alone, for a message that carries the line
-  // (validate_models builds them all again, without a line number).
-  const auto check_line = [&](const Node& at, const std::string& anchor_key, const mooring::MooringLine& line,
-                              std::size_t n_errors, const std::string& label) {
+  bool env_ok;
+  bool types_ok;
+
+  void operator()(const Node& at, const std::string& anchor_key, const mooring::MooringLine& line, std::size_t n_errors,
+                  const std::string& label) const {
     if (line.anchor_m.allFinite() && line.anchor_m.z() < -sys.sea.depth_m - 1e-6)
       at.error_at(anchor_key, "is below the seabed (z = " + std::to_string(-sys.sea.depth_m) + " m)");
     if (line.anchor_m.allFinite() && line.fairlead_body_m.allFinite() && line.anchor_m.z() >= line.fairlead_body_m.z())
@@ -178,105 +168,150 @@ void read_mooring(const Node& n, coupling::SystemDefinition& sys, const CaseCont
         at.error(label + what);
       }
     }
-  };
-  std::vector<mooring::MooringLine> lines;
-  // `spread`: one line per fairlead (the semi's generated ones or a list), anchors on a circle.
-  if (auto sp = n.optional_child("spread")) {
-    const std::size_t n_errors = sp->errors()->size();
-    sp->allow_only({"fairleads", "anchor_radius", "anchor_z", "headings_deg", "type", "length", "segments",
-                    "connections", "seabed_friction", "breaking_strength", "name"});
-    std::vector<Vec3> fairleads;
-    const bool from_semi = sp->raw()["fairleads"] && sp->raw()["fairleads"].IsScalar();
-    if (!sp->has("fairleads")) {
-      sp->error_at("fairleads", "missing: `semi` (the fairleads of platform.semi) or a list of body-frame points [[x, y, z], ...]");
-    } else if (from_semi) {
-      if (sp->text("fairleads") != "semi")
-        sp->error_at("fairleads", "expected `semi` (the fairleads of platform.semi) or a list of body-frame points [[x, y, z], ...]");
-      else if (semi_fairleads(*sp, "fairleads", ctx)) fairleads = ctx.semi_fairleads;
-    } else {
-      for (const Node& f : sp->child("fairleads").sequence()) {
-        if (!f.raw().IsSequence() || f.raw().size() != 3) {
-          f.error("expected a body-frame point [x, y, z] in m");
-          continue;
-        }
-        Vec3 p;
-        bool ok = true;
-        for (std::size_t c = 0; c < 3; ++c) {
-          try {
-            p(static_cast<int>(c)) = f.raw()[c].as<double>();
-          } catch (const YAML::Exception&) {
-            ok = false;
-          }
-        }
-        if (!ok) f.error("expected 3 numbers [x, y, z] in m");
-        else fairleads.push_back(p);
+  }
+};
+
+/// The fairleads of `spread`: the semi's generated ones, or a list of body-frame points.
+std::vector<Vec3> read_spread_fairleads(const Node& sp, const CaseContext& ctx) {
+  std::vector<Vec3> fairleads;
+  const bool from_semi = sp.raw()["fairleads"] && sp.raw()["fairleads"].IsScalar();
+  if (!sp.has("fairleads")) {
+    sp.error_at("fairleads", "missing: `semi` (the fairleads of platform.semi) or a list of body-frame points [[x, y, z], ...]");
+  } else if (from_semi) {
+    if (sp.text("fairleads") != "semi")
+      sp.error_at("fairleads", "expected `semi` (the fairleads of platform.semi) or a list of body-frame points [[x, y, z], ...]");
+    else if (semi_fairleads(sp, "fairleads", ctx)) fairleads = ctx.semi_fairleads;
+  } else {
+    for (const Node& f : sp.child("fairleads").sequence()) {
+      if (!f.raw().IsSequence() || f.raw().size() != 3) {
+        f.error("expected a body-frame point [x, y, z] in m");
+        continue;
       }
-    }
-    const double radius = sp->positive("anchor_radius");
-    const double anchor_z = sp->number("anchor_z", -sys.sea.depth_m);
-    std::vector<double> headings;
-    if (sp->has("headings_deg")) {
-      headings = sp->numbers("headings_deg");
-      if (!fairleads.empty() && headings.size() != fairleads.size())
-        sp->error_at("headings_deg", "expected one anchor heading per fairlead (" + std::to_string(fairleads.size()) +
-                                         "), got " + std::to_string(headings.size()));
-    }
-    mooring::MooringLine makeup;
-    reader.makeup(*sp, makeup);
-    const std::string base = sp->text("name", "line");
-    for (std::size_t k = 0; k < fairleads.size(); ++k) {
-      mooring::MooringLine line = makeup;
-      const std::string nm = base + std::to_string(k + 1);
-      line.name = sp->path() + " (" + nm + ")";
-      line.fairlead_body_m = fairleads[k];
-      double h = std::atan2(fairleads[k].y(), fairleads[k].x());  // default: the fairlead's own heading
-      if (sp->has("headings_deg")) {
-        if (headings.size() == fairleads.size()) h = headings[k] * kDegToRad;
-      } else if (std::hypot(fairleads[k].x(), fairleads[k].y()) < 1e-9) {
-        sp->error_at("fairleads", "fairlead " + std::to_string(k + 1) + " is on the platform's axis: give headings_deg");
+      Vec3 p;
+      bool ok = true;
+      for (std::size_t c = 0; c < 3; ++c) {
+        try {
+          p(static_cast<int>(c)) = f.raw()[c].as<double>();
+        } catch (const YAML::Exception&) {
+          ok = false;
+        }
       }
-      line.anchor_m = Vec3(radius * std::cos(h), radius * std::sin(h), anchor_z);
-      for (int c = 0; c < 2; ++c)
-        if (std::abs(line.anchor_m(c)) < 1e-9 * radius) line.anchor_m(c) = 0.0;  // cos 90 deg = 6e-17
-      check_line(*sp, sp->has("anchor_z") ? "anchor_z" : "anchor_radius", line, n_errors, "line '" + nm + "': ");
-      lines.push_back(line);
+      if (!ok) f.error("expected 3 numbers [x, y, z] in m");
+      else fairleads.push_back(p);
     }
   }
+  return fairleads;
+}
+
+/// `spread`: one line per fairlead (the semi's generated ones or a list), anchors on a circle.
+void read_spread(const Node& sp, const LineReader& reader, const LineCheck& check, const CaseContext& ctx,
+                 double depth_m, std::vector<mooring::MooringLine>& lines) {
+  const std::size_t n_errors = sp.errors()->size();
+  sp.allow_only({"fairleads", "anchor_radius", "anchor_z", "headings_deg", "type", "length", "segments",
+                 "connections", "seabed_friction", "breaking_strength", "name"});
+  const std::vector<Vec3> fairleads = read_spread_fairleads(sp, ctx);
+  const double radius = sp.positive("anchor_radius");
+  const double anchor_z = sp.number("anchor_z", -depth_m);
+  std::vector<double> headings;
+  if (sp.has("headings_deg")) {
+    headings = sp.numbers("headings_deg");
+    if (!fairleads.empty() && headings.size() != fairleads.size())
+      sp.error_at("headings_deg", "expected one anchor heading per fairlead (" + std::to_string(fairleads.size()) +
+                                      "), got " + std::to_string(headings.size()));
+  }
+  mooring::MooringLine makeup;
+  reader.makeup(sp, makeup);
+  const std::string base = sp.text("name", "line");
+  for (std::size_t k = 0; k < fairleads.size(); ++k) {
+    mooring::MooringLine line = makeup;
+    const std::string nm = base + std::to_string(k + 1);
+    line.name = sp.path() + " (" + nm + ")";
+    line.fairlead_body_m = fairleads[k];
+    double h = std::atan2(fairleads[k].y(), fairleads[k].x());  // default: the fairlead's own heading
+    if (sp.has("headings_deg")) {
+      if (headings.size() == fairleads.size()) h = headings[k] * kDegToRad;
+    } else if (std::hypot(fairleads[k].x(), fairleads[k].y()) < 1e-9) {
+      sp.error_at("fairleads", "fairlead " + std::to_string(k + 1) + " is on the platform's axis: give headings_deg");
+    }
+    line.anchor_m = Vec3(radius * std::cos(h), radius * std::sin(h), anchor_z);
+    for (int c = 0; c < 2; ++c)
+      if (std::abs(line.anchor_m(c)) < 1e-9 * radius) line.anchor_m(c) = 0.0;  // cos 90 deg = 6e-17
+    check(sp, sp.has("anchor_z") ? "anchor_z" : "anchor_radius", line, n_errors, "line '" + nm + "': ");
+    lines.push_back(line);
+  }
+}
+
+/// One entry of `lines`, on its own.
+mooring::MooringLine read_line(const Node& l, const LineReader& reader, const LineCheck& check, const CaseContext& ctx) {
+  const std::size_t n_errors = l.errors()->size();
+  l.allow_only({"name", "type", "anchor", "fairlead", "length", "seabed_friction", "segments", "connections",
+                "break_time", "breaking_strength"});
+  mooring::MooringLine line;
+  const std::string nm = l.text("name", "");
+  line.name = l.path() + (nm.empty() ? "" : " (" + nm + ")");
+  reader.makeup(l, line);
+  line.failure.break_time_s = l.number("break_time", std::numeric_limits<double>::infinity());
+  line.anchor_m = l.vec3("anchor");
+  if (l.raw()["fairlead"] && l.raw()["fairlead"].IsMap()) {
+    // `fairlead: {semi: k}`: the k-th generated fairlead of platform.semi (column order, from 1).
+    const Node f = l.child("fairlead");
+    f.allow_only({"semi"});
+    line.fairlead_body_m = Vec3::Constant(std::nan(""));
+    const long k = f.integer("semi", 0);
+    if (!f.has("semi")) {
+      f.error_at("semi", "missing: `fairlead: {semi: k}` takes the k-th fairlead of platform.semi (1, 2, 3)");
+    } else if (semi_fairleads(f, "semi", ctx)) {
+      if (k < 1 || static_cast<std::size_t>(k) > ctx.semi_fairleads.size())
+        f.error_at("semi", "expected 1 .. " + std::to_string(ctx.semi_fairleads.size()) +
+                               " (platform.semi's fairleads, column order), got " + std::to_string(k));
+      else
+        line.fairlead_body_m = ctx.semi_fairleads[static_cast<std::size_t>(k - 1)];
+    }
+  } else {
+    line.fairlead_body_m = l.vec3("fairlead");
+  }
+  check(l, "anchor", line, n_errors, nm.empty() ? "" : "line '" + nm + "': ");
+  return line;
+}
+
+}  // namespace
+
+void read_mooring(const Node& n, coupling::SystemDefinition& sys, const CaseContext& ctx) {
+  const std::string model = n.choice("model", {"none", "quasi_static", "lumped_mass", "linear"}, "");
+  const mooring::MooringEnvironment env{sys.sea.density_kgm3, sys.sea.gravity_ms2, sys.sea.depth_m};
+  if (model == "none") {
+    n.allow_only({"model"});
+    return;
+  }
+  if (model == "linear") return read_linear_mooring(n, sys);
+  // Catenary lines, quasi-static or lumped-mass (the same line description; the lumped-mass model
+  // starts from the quasi-static shape).
+  n.allow_only({"model", "line_types", "lines", "spread", "seabed_friction", "n_segments", "element_length", "internal_damping",
+                "seabed_stiffness", "seabed_damping", "relaxation_time", "waves"});
+  const bool dynamic = model == "lumped_mass";
+  const mooring::LumpedMassOptions lm = read_lumped_options(n, dynamic);
+  const double friction = n.non_negative("seabed_friction", 0.0);
+  const std::size_t n_errors_before_types = n.errors()->size();
+  const std::map<std::string, mooring::LineType> types = read_line_types(n);
+  const bool types_ok = n.errors()->size() == n_errors_before_types;
+  std::vector<std::string> type_names;
+  for (const auto& kv : types) type_names.push_back(kv.first);
+  const Vec6 d_init = sys.sim.initial_displacement;
+  RigidMotion pose0;
+  pose0.position_m = d_init.head<3>();
+  pose0.orientation = rotation_from_euler(d_init(3), d_init(4), d_init(5));
+  const bool env_ok = std::isfinite(env.depth_m) && env.depth_m > 0.0 && std::isfinite(env.water_density_kgm3) &&
+                      env.water_density_kgm3 > 0.0 && std::isfinite(env.gravity_ms2) && env.gravity_ms2 > 0.0 &&
+                      d_init.allFinite();
+  const LineReader reader{types, type_names, dynamic, friction};
+  const LineCheck check{sys, env, pose0, env_ok, types_ok};
+  std::vector<mooring::MooringLine> lines;
+  if (auto sp = n.optional_child("spread")) read_spread(*sp, reader, check, ctx, sys.sea.depth_m, lines);
   // `lines`: each line on its own (required without `spread`).
   const bool has_lines = n.has("lines") || !n.has("spread");
   const Node ln = has_lines ? n.child("lines") : n;
   if (has_lines)
-    for (const Node& l : ln.sequence()) {
-      const std::size_t n_errors = l.errors()->size();
-      l.allow_only({"name", "type", "anchor", "fairlead", "length", "seabed_friction", "segments", "connections",
-                    "break_time", "breaking_strength"});
-      mooring::MooringLine line;
-      const std::string nm = l.text("name", "");
-      line.name = l.path() + (nm.empty() ? "" : " (" + nm + ")");
-      reader.makeup(l, line);
-      line.failure.break_time_s = l.number("break_time", std::numeric_limits<double>::infinity());
-      line.anchor_m = l.vec3("anchor");
-      if (l.raw()["fairlead"] && l.raw()["fairlead"].IsMap()) {
-        // `fairlead: {semi: k}`: the k-th generated fairlead of platform.semi (column order, from 1).
-        const Node f = l.child("fairlead");
-        f.allow_only({"semi"});
-        line.fairlead_body_m = Vec3::Constant(std::nan(""));
-        const long k = f.integer("semi", 0);
-        if (!f.has("semi")) {
-          f.error_at("semi", "missing: `fairlead: {semi: k}` takes the k-th fairlead of platform.semi (1, 2, 3)");
-        } else if (semi_fairleads(f, "semi", ctx)) {
-          if (k < 1 || static_cast<std::size_t>(k) > ctx.semi_fairleads.size())
-            f.error_at("semi", "expected 1 .. " + std::to_string(ctx.semi_fairleads.size()) +
-                                   " (platform.semi's fairleads, column order), got " + std::to_string(k));
-          else
-            line.fairlead_body_m = ctx.semi_fairleads[static_cast<std::size_t>(k - 1)];
-        }
-      } else {
-        line.fairlead_body_m = l.vec3("fairlead");
-      }
-      check_line(l, "anchor", line, n_errors, nm.empty() ? "" : "line '" + nm + "': ");
-      lines.push_back(line);
-    }
+    for (const Node& l : ln.sequence()) lines.push_back(read_line(l, reader, check, ctx));
   if (has_lines && ln.is_sequence() && ln.raw().size() == 0) ln.error("needs at least one line");
   // Lumped-mass lines feel the current on their relative velocity, with `waves: true` the waves
   // too: the builder wires both (coupling/assembly.cpp).
