@@ -62,16 +62,8 @@ void report(const Node& semi, const std::string& key, const std::string& what) {
   at.error_at(rest, what);
 }
 
-}  // namespace
-
-SemiParameters read_semi_parameters(const Node& n, double depth_m) {
-  SemiParameters p;
-  n.allow_only({"offset_columns", "centre_column", "pontoons", "braces", "mass", "fairleads", "hydrostatics",
-                "strip_length"});
-  p.strip_length_m = n.positive("strip_length", 1.0);
-
-  // Offset columns.
-  const Node oc = n.child("offset_columns");
+/// `offset_columns` without their base; returns whether the draft is solved for (`equilibrium`).
+bool read_offset_columns(const Node& oc, SemiParameters& p, double depth_m) {
   oc.allow_only({"radius", "first_heading_deg", "diameter", "draft", "freeboard", "height", "cd", "ca", "base"});
   p.column_radius_m = oc.positive("radius");
   p.first_column_deg = oc.number("first_heading_deg", 60.0);
@@ -98,6 +90,11 @@ SemiParameters read_semi_parameters(const Node& n, double depth_m) {
     else p.height_m = *p.draft_m + fb;
   }
   p.upper = read_coefficients(oc, p.upper);
+  return solve;
+}
+
+/// `offset_columns.base`: the base columns (heave plates), none when absent.
+void read_column_base(const Node& oc, SemiParameters& p) {
   if (auto b = oc.optional_child("base")) {
     b->allow_only({"diameter", "height", "height_fraction", "cd", "ca", "axial"});
     p.base_diameter_m = b->positive("diameter");
@@ -124,7 +121,10 @@ SemiParameters read_semi_parameters(const Node& n, double depth_m) {
     p.base_axial = {0.0, 0.0};
   }
 
-  // Centre column.
+}
+
+/// `centre_column`, if any.
+void read_centre_column(const Node& n, SemiParameters& p, bool solve) {
   p.centre_column = n.has("centre_column");
   if (auto cc = n.optional_child("centre_column")) {
     cc->allow_only({"diameter", "freeboard", "height", "draft", "cd", "ca"});
@@ -149,11 +149,10 @@ SemiParameters read_semi_parameters(const Node& n, double depth_m) {
       cc->error_at("diameter", "the centre column (D " + format_number(p.centre_diameter_m) + " m) touches the offset columns at radius " +
                                    format_number(p.column_radius_m) + " m");
   }
-  if (std::isfinite(p.column_radius_m) && std::sqrt(3.0) * p.column_radius_m <= std::max(p.base_diameter_m, p.column_diameter_m))
-    oc.error_at("radius", "the offset columns overlap (their distance " + format_number(std::sqrt(3.0) * p.column_radius_m) +
-                              " m is not more than their diameter)");
+}
 
-  // Pontoons and braces. Levels only with a given draft.
+/// `pontoons` and `braces` (their levels only with a given draft).
+void read_pontoons_and_braces(const Node& n, SemiParameters& p, bool solve) {
   auto level = [&](const Node& m, const std::string& key, std::optional<double>& z) {
     if (!m.has(key)) return;
     if (solve) {
@@ -192,7 +191,10 @@ SemiParameters read_semi_parameters(const Node& n, double depth_m) {
     p.brace_diameter_m = p.pontoon_diameter_m;
   }
 
-  // Masses.
+}
+
+/// `mass`: total-mass mode, or ballast from the draft with the dry structure.
+void read_semi_masses(const Node& n, const Node& oc, SemiParameters& p, bool solve) {
   const Node m = n.child("mass");
   m.allow_only({"total", "cog_z", "cog_above_keel", "radii_of_gyration", "inertia", "structure", "ballast", "ballast_density", "payload"});
   const bool from_draft = is_scalar(m, "ballast", "from_draft");
@@ -216,6 +218,10 @@ SemiParameters read_semi_parameters(const Node& n, double depth_m) {
   if (m.has("ballast_density")) p.ballast_density_kgm3 = m.positive("ballast_density");
   p.payload_kg = m.non_negative("payload", 0.0);
 
+}
+
+/// `fairleads`, if any.
+void read_semi_fairleads(const Node& n, SemiParameters& p) {
   if (auto f = n.optional_child("fairleads")) {
     f->allow_only({"radius", "z", "above_keel"});
     if (f->has("radius")) p.fairlead_radius_m = f->positive("radius");  // default: on the column's surface
@@ -226,6 +232,26 @@ SemiParameters read_semi_parameters(const Node& n, double depth_m) {
     else
       p.fairlead_z_m = f->number("z");
   }
+}
+
+}  // namespace
+
+SemiParameters read_semi_parameters(const Node& n, double depth_m) {
+  SemiParameters p;
+  n.allow_only({"offset_columns", "centre_column", "pontoons", "braces", "mass", "fairleads", "hydrostatics",
+                "strip_length"});
+  p.strip_length_m = n.positive("strip_length", 1.0);
+  const Node oc = n.child("offset_columns");
+  const bool solve = read_offset_columns(oc, p, depth_m);
+  read_column_base(oc, p);
+  read_centre_column(n, p, solve);
+  if (std::isfinite(p.column_radius_m) && std::sqrt(3.0) * p.column_radius_m <= std::max(p.base_diameter_m, p.column_diameter_m))
+    oc.error_at("radius", "the offset columns overlap (their distance " + format_number(std::sqrt(3.0) * p.column_radius_m) +
+                              " m is not more than their diameter)");
+
+  read_pontoons_and_braces(n, p, solve);
+  read_semi_masses(n, oc, p, solve);
+  read_semi_fairleads(n, p);
   return p;
 }
 

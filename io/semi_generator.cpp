@@ -152,73 +152,86 @@ std::vector<hydro::MemberDefinition> semi_members(const SemiParameters& p, doubl
   return out;
 }
 
-SemiDesign generate_semi(const SemiParameters& p, const hydro::SeaEnvironment& sea_in) {
-  SemiDesign d;
-  // The balance is in the body frame, whose z = 0 is the still-water level: with a tide
-  // (mean_level_m != 0) the same platform floats that much higher in the global frame, its draft,
-  // ballast and fairleads unchanged (only the keel-above-seabed check sees the tide).
-  hydro::SeaEnvironment sea = sea_in;
-  sea.mean_level_m = 0.0;
-  auto problem = [&](const std::string& key, const std::string& what) { d.problems.emplace_back(key, what); };
-  const double rho = sea.density_kgm3;
-  const double rho_b = p.ballast_density_kgm3 ? *p.ballast_density_kgm3 : rho;
-  try {
-    if (p.draft_m) {
-      d.draft_m = *p.draft_m;
-    } else {
-      // Total-mass mode, draft solved: rho V(draft) = total + payload. V grows monotonically with
-      // the draft; the hull is built once (at the deepest draft) and heaved up by (height - draft).
-      const double target = *p.total_kg + p.payload_kg;
-      const double d_max = p.height_m;
-      const auto members = semi_members(p, d_max);
-      const auto f = [&](double draft) { return rho * volume(members, sea, d_max - draft) - target; };
-      double lo = 1e-6 * p.height_m, hi = d_max;
-      double flo = f(lo), fhi = f(hi);
-      if (fhi < 0.0) {
-        problem("mass.total", "the platform and payload (" + format_number(target) + " kg) outweigh the fully submerged columns (" +
-                                  format_number(fhi + target) + " kg of water): it sinks");
-        return d;
-      }
-      if (flo > 0.0) {
-        problem("mass.total", "too light to float on the columns' keel (" + format_number(target) + " kg)");
-        return d;
-      }
-      // Illinois (regula falsi) with a bisection safeguard.
-      int side = 0;
-      double x = 0.5 * (lo + hi);
-      for (int it = 0; it < 200 && hi - lo > 1e-12 * p.height_m; ++it) {
-        x = (lo * fhi - hi * flo) / (fhi - flo);
-        if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
-        const double fx = f(x);
-        if (fx == 0.0) break;
-        if (fx < 0.0) {
-          lo = x, flo = fx;
-          if (side == -1) fhi *= 0.5;
-          side = -1;
-        } else {
-          hi = x, fhi = fx;
-          if (side == 1) flo *= 0.5;
-          side = 1;
-        }
-      }
-      d.draft_m = x;
-    }
-    if (d.draft_m >= sea_in.column_m())
-      problem("offset_columns.draft", "the keel at z = " + format_number(sea_in.mean_level_m - d.draft_m) +
-                                          " m lies at or below the seabed (z = " + format_number(-sea_in.depth_m) + " m)");
-    if (d.draft_m >= p.height_m)
-      problem(p.draft_m ? "offset_columns.draft" : "mass.total",
-              "draft " + format_number(d.draft_m) + " m leaves no freeboard (column height " + format_number(p.height_m) + " m)");
-    d.members = semi_members(p, d.draft_m);
-    d.displaced_volume_m3 = volume(d.members, sea, 0.0);
-  } catch (const InputError& e) {
-    problem("offset_columns", std::string("the generated hull is invalid: ") + e.what());
-    return d;
-  }
-  d.displacement_kg = rho * d.displaced_volume_m3;
+namespace {
 
-  // Masses.
-  const Levels l = levels(p, d.draft_m);
+void problem(SemiDesign& d, const std::string& key, const std::string& what) { d.problems.emplace_back(key, what); }
+
+/// Total-mass mode: the draft at which rho V(draft) = total + payload (V grows monotonically with
+/// the draft; the hull is built once, at the deepest draft, and heaved up by height - draft).
+/// False, with the problem, when the platform sinks or is too light to float on its keel.
+bool solve_draft(const SemiParameters& p, const hydro::SeaEnvironment& sea, SemiDesign& d) {
+  const double rho = sea.density_kgm3;
+  const double target = *p.total_kg + p.payload_kg;
+  const double d_max = p.height_m;
+  const auto members = semi_members(p, d_max);
+  const auto f = [&](double draft) { return rho * volume(members, sea, d_max - draft) - target; };
+  double lo = 1e-6 * p.height_m, hi = d_max;
+  double flo = f(lo), fhi = f(hi);
+  if (fhi < 0.0) {
+    problem(d, "mass.total", "the platform and payload (" + format_number(target) + " kg) outweigh the fully submerged columns (" +
+                              format_number(fhi + target) + " kg of water): it sinks");
+    return false;
+  }
+  if (flo > 0.0) {
+    problem(d, "mass.total", "too light to float on the columns' keel (" + format_number(target) + " kg)");
+    return false;
+  }
+  // Illinois (regula falsi) with a bisection safeguard.
+  int side = 0;
+  double x = 0.5 * (lo + hi);
+  for (int it = 0; it < 200 && hi - lo > 1e-12 * p.height_m; ++it) {
+    x = (lo * fhi - hi * flo) / (fhi - flo);
+    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+    const double fx = f(x);
+    if (fx == 0.0) break;
+    if (fx < 0.0) {
+      lo = x, flo = fx;
+      if (side == -1) fhi *= 0.5;
+      side = -1;
+    } else {
+      hi = x, fhi = fx;
+      if (side == 1) flo *= 0.5;
+      side = 1;
+    }
+  }
+  d.draft_m = x;
+  return true;
+}
+
+/// Ballast water as solids of the columns' water: the base columns from the keel, then the upper
+/// columns; the same level in all three.
+void add_ballast_water(const SemiParameters& p, double rho_b, const Levels& l, SemiDesign& d) {
+  std::vector<structure::RigidMass> parts;
+  double left = d.ballast_kg / rho_b;  // m^3
+  double z = l.keel;
+  const auto fill = [&](double r, double z_top) {
+    if (left <= 0.0 || z_top <= z) return;
+    const double cap = 3.0 * kPi * r * r * (z_top - z);
+    const double z1 = left >= cap ? z_top : z + left / (3.0 * kPi * r * r);
+    for (int k = 0; k < 3; ++k)
+      parts.push_back(water_cylinder(p.column_radius_m * heading(p.first_column_deg + 120.0 * k), r, z, z1, rho_b));
+    left -= std::min(left, cap);
+    z = z1;
+  };
+  if (p.base_diameter_m > 0.0) fill(0.5 * p.base_diameter_m, l.base_top);
+  fill(0.5 * p.column_diameter_m, l.top);
+  if (left > 1e-9 * d.ballast_kg / rho_b)
+    problem(d, "mass", "the ballast (" + format_number(d.ballast_kg) + " kg) does not fit in the offset columns (" +
+                        format_number(left * rho_b) + " kg left over)");
+  d.ballast_level_z_m = z;
+  if (!parts.empty()) {
+    const auto b = structure::MassProperties::combine(parts);
+    structure::RigidMass bm;
+    bm.name = "ballast";
+    bm.mass_kg = b.mass_kg;
+    bm.cog_m = b.cog_m;
+    bm.inertia_kgm2 = b.inertia_cog_kgm2;
+    d.masses.push_back(bm);
+  }
+}
+
+/// The platform's masses: one item (total-mass mode), or the dry structure and its ballast.
+void add_semi_masses(const SemiParameters& p, double rho_b, const Levels& l, SemiDesign& d) {
   if (p.whole) {
     structure::RigidMass m;
     m.name = "platform";
@@ -235,56 +248,29 @@ SemiDesign generate_semi(const SemiParameters& p, const hydro::SeaEnvironment& s
     d.masses.push_back(st);
     d.ballast_kg = p.total_kg ? *p.total_kg - st.mass_kg : d.displacement_kg - st.mass_kg - p.payload_kg;
     if (d.ballast_kg < 0.0) {
-      problem(p.total_kg ? "mass.structure.mass" : "mass.structure.mass",
+      problem(d, p.total_kg ? "mass.structure.mass" : "mass.structure.mass",
               p.total_kg ? "exceeds mass.total by " + format_number(-d.ballast_kg) + " kg (no room for ballast)"
                          : "the structure and payload outweigh the displacement at this draft (" +
                                format_number(d.displacement_kg) + " kg) by " + format_number(-d.ballast_kg) + " kg");
       d.ballast_kg = 0.0;
     }
-    // Ballast water as solids of the columns' water: the base columns from the keel, then the
-    // upper columns; the same level in all three.
-    std::vector<structure::RigidMass> parts;
-    double left = d.ballast_kg / rho_b;  // m^3
-    double z = l.keel;
-    const auto fill = [&](double r, double z_top) {
-      if (left <= 0.0 || z_top <= z) return;
-      const double cap = 3.0 * kPi * r * r * (z_top - z);
-      const double z1 = left >= cap ? z_top : z + left / (3.0 * kPi * r * r);
-      for (int k = 0; k < 3; ++k)
-        parts.push_back(water_cylinder(p.column_radius_m * heading(p.first_column_deg + 120.0 * k), r, z, z1, rho_b));
-      left -= std::min(left, cap);
-      z = z1;
-    };
-    if (p.base_diameter_m > 0.0) fill(0.5 * p.base_diameter_m, l.base_top);
-    fill(0.5 * p.column_diameter_m, l.top);
-    if (left > 1e-9 * d.ballast_kg / rho_b)
-      problem("mass", "the ballast (" + format_number(d.ballast_kg) + " kg) does not fit in the offset columns (" +
-                          format_number(left * rho_b) + " kg left over)");
-    d.ballast_level_z_m = z;
-    if (!parts.empty()) {
-      const auto b = structure::MassProperties::combine(parts);
-      structure::RigidMass bm;
-      bm.name = "ballast";
-      bm.mass_kg = b.mass_kg;
-      bm.cog_m = b.cog_m;
-      bm.inertia_kgm2 = b.inertia_cog_kgm2;
-      d.masses.push_back(bm);
-    }
+    add_ballast_water(p, rho_b, l, d);
   }
-  for (const auto& m : d.masses) d.platform_mass_kg += m.mass_kg;
-  d.imbalance_kg = d.displacement_kg - d.platform_mass_kg - p.payload_kg;
+}
 
+/// The fairleads: at the given radius, or on the outer surface of the offset column at that height
+/// (the base column's up to its top): OC4's fairleads at 40.868 m = 28.868 + 24 / 2, on the base
+/// columns' top edge.
+void add_semi_fairleads(const SemiParameters& p, const Levels& l, SemiDesign& d) {
   if (p.fairlead_z_m || p.fairlead_above_keel_m) {
-    // Given radius, or on the outer surface of the offset column at that height (the base column's
-    // up to its top): OC4's fairleads at 40.868 m = 28.868 + 24 / 2, on the base columns' top edge.
     const double z = p.fairlead_z_m ? *p.fairlead_z_m : l.keel + *p.fairlead_above_keel_m;
     double radius = p.fairlead_radius_m ? *p.fairlead_radius_m : 0.0;
     if (!p.fairlead_radius_m) {
       if (!(z > l.keel && z < l.top)) {
-        problem(p.fairlead_z_m ? "fairleads.z" : "fairleads.above_keel",
+        problem(d, p.fairlead_z_m ? "fairleads.z" : "fairleads.above_keel",
                 "z = " + format_number(z) + " m is not on the offset columns (keel " + format_number(l.keel) +
                                    " m, top " + format_number(l.top) + " m): give fairleads.radius, or a z between them");
-        return d;
+        return;
       }
       // At the base column's top edge (OC4: z = -14 m) on the base column's surface.
       radius = p.column_radius_m + ((p.base_diameter_m > 0.0 && z <= l.base_top) ? 0.5 * p.base_diameter_m
@@ -296,6 +282,40 @@ SemiDesign generate_semi(const SemiParameters& p, const hydro::SeaEnvironment& s
       d.fairleads_m.push_back(f);
     }
   }
+}
+
+}  // namespace
+
+SemiDesign generate_semi(const SemiParameters& p, const hydro::SeaEnvironment& sea_in) {
+  SemiDesign d;
+  // The balance is in the body frame, whose z = 0 is the still-water level: with a tide
+  // (mean_level_m != 0) the same platform floats that much higher in the global frame, its draft,
+  // ballast and fairleads unchanged (only the keel-above-seabed check sees the tide).
+  hydro::SeaEnvironment sea = sea_in;
+  sea.mean_level_m = 0.0;
+  const double rho = sea.density_kgm3;
+  const double rho_b = p.ballast_density_kgm3 ? *p.ballast_density_kgm3 : rho;
+  try {
+    if (p.draft_m) d.draft_m = *p.draft_m;
+    else if (!solve_draft(p, sea, d)) return d;
+    if (d.draft_m >= sea_in.column_m())
+      problem(d, "offset_columns.draft", "the keel at z = " + format_number(sea_in.mean_level_m - d.draft_m) +
+                                             " m lies at or below the seabed (z = " + format_number(-sea_in.depth_m) + " m)");
+    if (d.draft_m >= p.height_m)
+      problem(d, p.draft_m ? "offset_columns.draft" : "mass.total",
+              "draft " + format_number(d.draft_m) + " m leaves no freeboard (column height " + format_number(p.height_m) + " m)");
+    d.members = semi_members(p, d.draft_m);
+    d.displaced_volume_m3 = volume(d.members, sea, 0.0);
+  } catch (const InputError& e) {
+    problem(d, "offset_columns", std::string("the generated hull is invalid: ") + e.what());
+    return d;
+  }
+  d.displacement_kg = rho * d.displaced_volume_m3;
+  const Levels l = levels(p, d.draft_m);
+  add_semi_masses(p, rho_b, l, d);
+  for (const auto& m : d.masses) d.platform_mass_kg += m.mass_kg;
+  d.imbalance_kg = d.displacement_kg - d.platform_mass_kg - p.payload_kg;
+  add_semi_fairleads(p, l, d);
   return d;
 }
 
