@@ -296,138 +296,150 @@ bool usable_guess(double phi_guess_rad) {
   return std::isfinite(phi_guess_rad) && a > kWarmEps && a < kPi - kWarmEps;
 }
 
-}  // namespace
+/// An interval of the inflow angle holding a sign change of the BEM residual.
+struct Bracket {
+  double lo = 0, hi = 0, flo = 0, fhi = 0;
+};
 
-ElementSolution solve_element(const ElementGeometry& g, const ElementInflow& v, const AirfoilPolar& af,
-                              const BemOptions& opt, std::optional<double> phi_guess_rad) {
-  ElementSolution sol;
-  const double vmag = std::hypot(v.vx_ms, v.vy_ms);
-  double phi = std::atan2(v.vx_ms, v.vy_ms);
-  double a = 0.0, ap = 0.0;
-  sol.phi_root_rad = phi;
-  sol.phi_root_q1_rad = mirror_phi(phi, v.vx_ms < 0.0, v.vy_ms < 0.0);
-  sol.region = BemRegion::no_induction;
-  // Negligible velocity components: no induction (AeroDyn does the same for |Vx| or |Vy| ~ 0; with
-  // Vy = 0 phi is +-90 deg whatever a is, and with Vx = 0 no momentum passes through the disc).
-  const bool solve = vmag > 1e-9 && std::abs(v.vx_ms) > 1e-6 * vmag && std::abs(v.vy_ms) > 1e-6 * vmag &&
-                     g.r_m > 0.0;
-  if (solve) {
-    const bool vx_neg = v.vx_ms < 0.0, vy_neg = v.vy_ms < 0.0;
-    auto R = [&](double p) { return implied(p, g, v, af, opt).residual; };
-    bool found = false;
-    double lo = 0, hi = 0, flo = 0, fhi = 0;
-    // Warm start: the sign change nearest the guess, in the guess's open half-circle.
-    const double p = phi_guess_rad ? mirror_phi(*phi_guess_rad, vx_neg, vy_neg) : 0.0;
-    if (phi_guess_rad && usable_guess(p)) {
-      const double lim_lo = p > 0.0 ? kWarmEps : -kPi + kWarmEps, lim_hi = p > 0.0 ? kPi - kWarmEps : -kWarmEps;
-      found = bracket_near(R, p, lim_lo, lim_hi, opt.warm_start_step_rad, opt.warm_start_max_rad, lo, hi, flo, fhi);
-      sol.warm_started = found;
-    }
-    // Nearly axial inflow: the in-plane speed small beside the axial one (a parked or idling
-    // rotor). Ning's brackets then hold several roots (one near the undisturbed angle, others with
-    // the wake stopped, a -> 1, next to phi = 0 or pi) and Brent may take any; the root nearest the
-    // undisturbed angle phi0 = atan2(Vx, Vy) is the one the flow reaches from rest, as the warm start
-    // would follow it.
-    if (!found && std::abs(v.vy_ms) < 0.05 * vmag) {
-      const double lim_lo = phi > 0.0 ? kWarmEps : -kPi + kWarmEps, lim_hi = phi > 0.0 ? kPi - kWarmEps : -kWarmEps;
-      found = bracket_near(R, phi, lim_lo, lim_hi, opt.warm_start_step_rad, opt.warm_start_max_rad, lo, hi, flo, fhi);
-    }
-    // Ning 2014's brackets for Vx, Vy > 0, in order: the momentum/windmill region, the propeller
-    // brake region, then phi beyond 90 deg; mirrored into the quadrant of (Vx, Vy).
-    const double brackets[3][2] = {{kEps, 0.5 * kPi}, {-0.25 * kPi, -kEps}, {0.5 * kPi, kPi - kEps}};
-    for (const auto& br : brackets) {
-      if (found) break;
-      lo = br[0];
-      hi = br[1];
-      mirror(lo, hi, vx_neg, vy_neg);
-      flo = R(lo);
-      fhi = R(hi);
-      if (flo * fhi <= 0.0 && std::isfinite(flo) && std::isfinite(fhi)) found = true;
-    }
-    if (!found) {
-      // Fallback: scan the rest of the circle (both open half-circles, avoiding phi = 0, pi, where
-      // the residual is singular) for a sign change nearest the no-induction angle.
-      constexpr int n = 72;
-      double best = 1e9;
-      for (int half = 0; half < 2; ++half) {
-        const double p0 = half == 0 ? kEps : -kPi + kEps;
-        const double dp = (kPi - 2.0 * kEps) / n;
-        double pa = p0, fa = R(pa);
-        for (int i = 1; i <= n; ++i) {
-          const double pb = p0 + i * dp, fb = R(pb);
-          if (std::isfinite(fa) && std::isfinite(fb) && fa * fb <= 0.0) {
-            const double dist = std::abs(wrap_to_pi(0.5 * (pa + pb) - phi));
-            if (dist < best) {
-              best = dist;
-              lo = pa; hi = pb; flo = fa; fhi = fb;
-              found = true;
-            }
-          }
-          pa = pb;
-          fa = fb;
+/// Fallback: scans the rest of the circle (both open half-circles, avoiding phi = 0, pi, where the
+/// residual is singular) for the sign change nearest the no-induction angle `phi`.
+template <class Residual>
+bool scan_circle(const Residual& R, double phi, Bracket& b) {
+  constexpr int n = 72;
+  bool found = false;
+  double best = 1e9;
+  for (int half = 0; half < 2; ++half) {
+    const double p0 = half == 0 ? kEps : -kPi + kEps;
+    const double dp = (kPi - 2.0 * kEps) / n;
+    double pa = p0, fa = R(pa);
+    for (int i = 1; i <= n; ++i) {
+      const double pb = p0 + i * dp, fb = R(pb);
+      if (std::isfinite(fa) && std::isfinite(fb) && fa * fb <= 0.0) {
+        const double dist = std::abs(wrap_to_pi(0.5 * (pa + pb) - phi));
+        if (dist < best) {
+          best = dist;
+          b = {pa, pb, fa, fb};
+          found = true;
         }
       }
-    }
-    if (found) {
-      double root;
-      int iters = 0;
-      if (flo == 0.0)
-        root = lo;
-      else if (fhi == 0.0)
-        root = hi;
-      else
-        root = brent(R, lo, hi, flo, fhi, opt.tolerance_rad, opt.max_iterations, iters);
-      const Implied im = implied(root, g, v, af, opt);
-      if (std::isfinite(im.a) && std::isfinite(im.ap) && std::isfinite(im.residual)) {
-        phi = root;
-        sol.phi_root_rad = root;
-        sol.phi_root_q1_rad = mirror_phi(root, vx_neg, vy_neg);
-        a = im.a;
-        ap = opt.tangential_induction ? im.ap : 0.0;
-        sol.region = im.region;
-        sol.residual = std::abs(im.residual);
-        sol.iterations = iters;
-        // Induction limits, as AeroDyn's (BEMT_MaxInduction / BEMT_MinInduction in OpenFAST's
-        // BEMTUncoupled.f90): -1 <= a <= 1.5, -1 <= a' <= 1, the inflow angle then re-formed from the
-        // limited factors. Where the in-plane speed Vy passes through zero (a parked rotor that
-        // barely turns) the equations admit roots with a' -> infinity and an in-plane relative
-        // speed Vy (1 + a') of hundreds of m/s; limited, every root gives the same small swirl and
-        // the loads stay continuous in Vy. Operating, |a'| > 1 happens only at the root cylinder.
-        const double a_lim = std::clamp(a, kMinInduction, kMaxAxialInduction);
-        const double ap_lim = std::clamp(ap, kMinInduction, kMaxTangentialInduction);
-        if (a_lim != a || ap_lim != ap) {
-          a = a_lim;
-          ap = ap_lim;
-          phi = std::atan2(v.vx_ms * (1.0 - a), v.vy_ms * (1.0 + ap));
-          sol.induction_limited = true;
-        }
-      } else {
-        sol.region = BemRegion::not_converged;
-      }
-    } else {
-      sol.region = BemRegion::not_converged;
-    }
-    // Skewed wake (Pitt & Peters; Burton et al. 2011 eq. 4.94 form as AeroDyn Skew_Mod 1):
-    // a_skew = a [1 + K (r / R) tan(chi / 2) cos(psi)], chi = (1 + 0.6 a) chi0, in the momentum and
-    // high-induction regions with the wind through the disc the usual way.
-    // The model describes a wake skewed by a moderate yaw or tilt; it has no meaning in edgewise
-    // flow (chi0 -> 90 deg) or where the element's inflow turns round (Vx -> 0, a parked rotor
-    // moving through still air). There the correction is faded out smoothly (weight 1 for
-    // chi0 <= 60 deg and Vx >= 0.1 |V|, 0 at chi0 = 90 deg or Vx = 0), so that the loads stay
-    // continuous in the motion: an on/off switch made implicit steps of parked rotors fail.
-    const double vx_share = vmag > 0.0 ? v.vx_ms / vmag : 0.0;
-    const double w_skew = smooth_fade((0.5 * kPi - v.skew_rad) / (kPi / 6.0)) * smooth_fade(vx_share / 0.1);
-    if (opt.skew_correction && w_skew > 0.0 && v.skew_rad > 0.0 &&
-        (sol.region == BemRegion::momentum || sol.region == BemRegion::high_induction)) {
-      const double chi = std::min((1.0 + 0.6 * a) * v.skew_rad, 0.5 * kPi - 1e-3);
-      const double corr =
-          1.0 + w_skew * opt.skew_factor * (g.r_m / g.r_tip_m) * std::tan(0.5 * chi) * std::cos(v.skew_azimuth_rad);
-      if (corr != 1.0) {
-        a *= corr;
-        phi = std::atan2(v.vx_ms * (1.0 - a), v.vy_ms * (1.0 + ap));
-      }
+      pa = pb;
+      fa = fb;
     }
   }
+  return found;
+}
+
+/// The bracket of the root to take: near the warm-start guess, else (nearly axial inflow) near the
+/// undisturbed angle, else Ning's brackets, else a scan of the circle.
+template <class Residual>
+bool find_bracket(const Residual& R, const ElementInflow& v, double phi, const BemOptions& opt,
+                  std::optional<double> phi_guess_rad, Bracket& b, ElementSolution& sol) {
+  const bool vx_neg = v.vx_ms < 0.0, vy_neg = v.vy_ms < 0.0;
+  const double vmag = std::hypot(v.vx_ms, v.vy_ms);
+  bool found = false;
+  // Warm start: the sign change nearest the guess, in the guess's open half-circle.
+  const double p = phi_guess_rad ? mirror_phi(*phi_guess_rad, vx_neg, vy_neg) : 0.0;
+  if (phi_guess_rad && usable_guess(p)) {
+    const double lim_lo = p > 0.0 ? kWarmEps : -kPi + kWarmEps, lim_hi = p > 0.0 ? kPi - kWarmEps : -kWarmEps;
+    found = bracket_near(R, p, lim_lo, lim_hi, opt.warm_start_step_rad, opt.warm_start_max_rad, b.lo, b.hi, b.flo, b.fhi);
+    sol.warm_started = found;
+  }
+  // Nearly axial inflow: the in-plane speed small beside the axial one (a parked or idling
+  // rotor). Ning's brackets then hold several roots (one near the undisturbed angle, others with
+  // the wake stopped, a -> 1, next to phi = 0 or pi) and Brent may take any; the root nearest the
+  // undisturbed angle phi0 = atan2(Vx, Vy) is the one the flow reaches from rest, as the warm start
+  // would follow it.
+  if (!found && std::abs(v.vy_ms) < 0.05 * vmag) {
+    const double lim_lo = phi > 0.0 ? kWarmEps : -kPi + kWarmEps, lim_hi = phi > 0.0 ? kPi - kWarmEps : -kWarmEps;
+    found = bracket_near(R, phi, lim_lo, lim_hi, opt.warm_start_step_rad, opt.warm_start_max_rad, b.lo, b.hi, b.flo, b.fhi);
+  }
+  // Ning 2014's brackets for Vx, Vy > 0, in order: the momentum/windmill region, the propeller
+  // brake region, then phi beyond 90 deg; mirrored into the quadrant of (Vx, Vy).
+  const double brackets[3][2] = {{kEps, 0.5 * kPi}, {-0.25 * kPi, -kEps}, {0.5 * kPi, kPi - kEps}};
+  for (const auto& br : brackets) {
+    if (found) break;
+    b.lo = br[0];
+    b.hi = br[1];
+    mirror(b.lo, b.hi, vx_neg, vy_neg);
+    b.flo = R(b.lo);
+    b.fhi = R(b.hi);
+    if (b.flo * b.fhi <= 0.0 && std::isfinite(b.flo) && std::isfinite(b.fhi)) found = true;
+  }
+  if (!found) found = scan_circle(R, phi, b);
+  return found;
+}
+
+/// The root of the bracket, its induction factors (within AeroDyn's limits) and inflow angle.
+template <class Residual>
+void take_root(const Residual& R, const Bracket& b, const ElementGeometry& g, const ElementInflow& v,
+               const AirfoilPolar& af, const BemOptions& opt, double& phi, double& a, double& ap, ElementSolution& sol) {
+  const bool vx_neg = v.vx_ms < 0.0, vy_neg = v.vy_ms < 0.0;
+  double root;
+  int iters = 0;
+  if (b.flo == 0.0)
+    root = b.lo;
+  else if (b.fhi == 0.0)
+    root = b.hi;
+  else
+    root = brent(R, b.lo, b.hi, b.flo, b.fhi, opt.tolerance_rad, opt.max_iterations, iters);
+  const Implied im = implied(root, g, v, af, opt);
+  if (!(std::isfinite(im.a) && std::isfinite(im.ap) && std::isfinite(im.residual))) {
+    sol.region = BemRegion::not_converged;
+    return;
+  }
+  phi = root;
+  sol.phi_root_rad = root;
+  sol.phi_root_q1_rad = mirror_phi(root, vx_neg, vy_neg);
+  a = im.a;
+  ap = opt.tangential_induction ? im.ap : 0.0;
+  sol.region = im.region;
+  sol.residual = std::abs(im.residual);
+  sol.iterations = iters;
+  // Induction limits, as AeroDyn's (BEMT_MaxInduction / BEMT_MinInduction in OpenFAST's
+  // BEMTUncoupled.f90): -1 <= a <= 1.5, -1 <= a' <= 1, the inflow angle then re-formed from the
+  // limited factors. Where the in-plane speed Vy passes through zero (a parked rotor that
+  // barely turns) the equations admit roots with a' -> infinity and an in-plane relative
+  // speed Vy (1 + a') of hundreds of m/s; limited, every root gives the same small swirl and
+  // the loads stay continuous in Vy. Operating, |a'| > 1 happens only at the root cylinder.
+  const double a_lim = std::clamp(a, kMinInduction, kMaxAxialInduction);
+  const double ap_lim = std::clamp(ap, kMinInduction, kMaxTangentialInduction);
+  if (a_lim != a || ap_lim != ap) {
+    a = a_lim;
+    ap = ap_lim;
+    phi = std::atan2(v.vx_ms * (1.0 - a), v.vy_ms * (1.0 + ap));
+    sol.induction_limited = true;
+  }
+}
+
+/// Skewed wake (Pitt & Peters; Burton et al. 2011 eq. 4.94 form as AeroDyn Skew_Mod 1):
+/// a_skew = a [1 + K (r / R) tan(chi / 2) cos(psi)], chi = (1 + 0.6 a) chi0, in the momentum and
+/// high-induction regions with the wind through the disc the usual way.
+/// The model describes a wake skewed by a moderate yaw or tilt; it has no meaning in edgewise
+/// flow (chi0 -> 90 deg) or where the element's inflow turns round (Vx -> 0, a parked rotor
+/// moving through still air). There the correction is faded out smoothly (weight 1 for
+/// chi0 <= 60 deg and Vx >= 0.1 |V|, 0 at chi0 = 90 deg or Vx = 0), so that the loads stay
+/// continuous in the motion: an on/off switch made implicit steps of parked rotors fail.
+void correct_skew(const ElementGeometry& g, const ElementInflow& v, const BemOptions& opt, const ElementSolution& sol,
+                  double& phi, double& a, double ap) {
+  const double vmag = std::hypot(v.vx_ms, v.vy_ms);
+  const double vx_share = vmag > 0.0 ? v.vx_ms / vmag : 0.0;
+  const double w_skew = smooth_fade((0.5 * kPi - v.skew_rad) / (kPi / 6.0)) * smooth_fade(vx_share / 0.1);
+  if (opt.skew_correction && w_skew > 0.0 && v.skew_rad > 0.0 &&
+      (sol.region == BemRegion::momentum || sol.region == BemRegion::high_induction)) {
+    const double chi = std::min((1.0 + 0.6 * a) * v.skew_rad, 0.5 * kPi - 1e-3);
+    const double corr =
+        1.0 + w_skew * opt.skew_factor * (g.r_m / g.r_tip_m) * std::tan(0.5 * chi) * std::cos(v.skew_azimuth_rad);
+    if (corr != 1.0) {
+      a *= corr;
+      phi = std::atan2(v.vx_ms * (1.0 - a), v.vy_ms * (1.0 + ap));
+    }
+  }
+}
+
+/// The section's coefficients, loss factor and relative speed at the solved inflow.
+void section_loads(const ElementGeometry& g, const ElementInflow& v, const AirfoilPolar& af, const BemOptions& opt,
+                   double phi, double a, double ap, ElementSolution& sol) {
+  const double vmag = std::hypot(v.vx_ms, v.vy_ms);
   sol.phi_rad = phi;
   sol.a = a;
   sol.ap = ap;
@@ -445,6 +457,31 @@ ElementSolution solve_element(const ElementGeometry& g, const ElementInflow& v, 
   } else {
     sol.w_ms = std::hypot(v.vx_ms * (1.0 - a), v.vy_ms * (1.0 + ap));
   }
+}
+
+}  // namespace
+
+ElementSolution solve_element(const ElementGeometry& g, const ElementInflow& v, const AirfoilPolar& af,
+                              const BemOptions& opt, std::optional<double> phi_guess_rad) {
+  ElementSolution sol;
+  const double vmag = std::hypot(v.vx_ms, v.vy_ms);
+  double phi = std::atan2(v.vx_ms, v.vy_ms);
+  double a = 0.0, ap = 0.0;
+  sol.phi_root_rad = phi;
+  sol.phi_root_q1_rad = mirror_phi(phi, v.vx_ms < 0.0, v.vy_ms < 0.0);
+  sol.region = BemRegion::no_induction;
+  // Negligible velocity components: no induction (AeroDyn does the same for |Vx| or |Vy| ~ 0; with
+  // Vy = 0 phi is +-90 deg whatever a is, and with Vx = 0 no momentum passes through the disc).
+  const bool solve = vmag > 1e-9 && std::abs(v.vx_ms) > 1e-6 * vmag && std::abs(v.vy_ms) > 1e-6 * vmag &&
+                     g.r_m > 0.0;
+  if (solve) {
+    auto R = [&](double p) { return implied(p, g, v, af, opt).residual; };
+    Bracket b;
+    if (find_bracket(R, v, phi, opt, phi_guess_rad, b, sol)) take_root(R, b, g, v, af, opt, phi, a, ap, sol);
+    else sol.region = BemRegion::not_converged;
+    correct_skew(g, v, opt, sol, phi, a, ap);
+  }
+  section_loads(g, v, af, opt, phi, a, ap, sol);
   return sol;
 }
 
