@@ -26,6 +26,107 @@ double grounded_stretch(double T_top, double c, double g, double u, double inv_e
   return 0.5 * (t0 + t1) * (u - s0) * inv_ea;
 }
 
+bool is_extensible(double compliance_mN) { return std::isfinite(compliance_mN) && compliance_mN > 0.0; }
+
+// The fairlead must lie above the anchor and within the line's reach: its unstretched length, or
+// that length stretched by the maximum strain if the line is extensible. InputError otherwise.
+void check_reach(const std::string& name, std::size_t n_segments, double L, double compliance_mN,
+                 const CatenaryOptions& opt, double l_m, double h_m) {
+  if (!(std::isfinite(l_m) && std::isfinite(h_m)) || l_m < 0.0 || h_m <= 0.0) {
+    std::ostringstream os;
+    os << name << ": invalid line geometry: horizontal span " << l_m << " m, fairlead height " << h_m
+       << " m above the anchor; expected a span >= 0 and a fairlead above the anchor";
+    throw InputError(os.str());
+  }
+  const double d = std::hypot(l_m, h_m);
+  const bool extensible = is_extensible(compliance_mN);
+  const double d_max = extensible ? L * (1.0 + opt.max_strain) : L;
+  if (d > d_max || (!extensible && d >= L)) {
+    std::ostringstream os;
+    os.precision(6);
+    os << name << ": the line (" << L << " m unstretched, " << n_segments
+       << " segments) cannot reach its anchor: the fairlead is " << d << " m from the anchor (horizontal " << l_m
+       << " m, vertical " << h_m << " m); expected a distance below " << d_max << " m ("
+       << 100.0 * opt.max_strain << " % maximum strain) - check the anchor and fairlead positions and the segment lengths";
+    throw InputError(os.str());
+  }
+}
+
+// The line's weights, which set the solver's force scale.
+struct LineWeight {
+  double total_N = 0.0;            // total apparent weight, segments and nodes
+  double min_per_length_Nm = 0.0;  // the lightest segment's
+  double scale_N = 0.0;            // max(total, lightest x total length): the scale of the tolerances
+};
+
+LineWeight line_weight(const MultiSegmentProperties& p, double L) {
+  LineWeight lw;
+  double wsum = 0.0;  // total apparent weight [N]
+  for (std::size_t j = 0; j < p.segments.size(); ++j) wsum += p.segments[j].weight_per_length_Nm * p.segments[j].length_m;
+  for (double W : p.node_weight_N) wsum += W;
+  const double w_min = [&] {
+    double m = std::numeric_limits<double>::infinity();
+    for (const auto& s : p.segments) m = std::min(m, s.weight_per_length_Nm);
+    return m;
+  }();
+  lw.total_N = wsum;
+  lw.min_per_length_Nm = w_min;
+  lw.scale_N = std::max(wsum, w_min * L);
+  return lw;
+}
+
+// The largest fraction (<= 1) of the Newton step (dH, dV) to take: H may fall to a tenth of
+// itself at most, so may V when the line can rest on the seabed; without seabed contact V may
+// change by at most ten times the tension's size.
+double step_fraction(double H, double V, const Eigen::Vector2d& step, bool seabed_contact) {
+  double alpha = 1.0;
+  if (H + step.x() < 0.1 * H) alpha = std::min(alpha, 0.9 * H / -step.x());
+  if (seabed_contact && V + step.y() < 0.1 * V) alpha = std::min(alpha, 0.9 * V / -step.y());
+  if (!seabed_contact && std::abs(step.y()) > 10.0 * (std::abs(V) + H))
+    alpha = std::min(alpha, 10.0 * (std::abs(V) + H) / std::abs(step.y()));
+  return alpha;
+}
+
+// An equivalent single catenary (total length, mean weight, series compliance): its solution and
+// its initial guess give the Newton starts.
+CatenaryProperties equivalent_catenary(const MultiSegmentProperties& p, double L, double compliance_mN,
+                                       const LineWeight& lw) {
+  CatenaryProperties eq;
+  eq.length_m = L;
+  eq.weight_per_length_Nm = std::max(lw.total_N / L, 0.1 * lw.min_per_length_Nm);
+  eq.ea_N = is_extensible(compliance_mN) ? L / compliance_mN : std::numeric_limits<double>::infinity();
+  eq.seabed_friction = p.seabed_friction;
+  eq.seabed_contact = p.seabed_contact;
+  return eq;
+}
+
+// Appends the starts from the equivalent catenary: its solution (when it has one with H > 0),
+// then its initial guess with H as it is, tripled and cut to 30 %.
+void add_catenary_starts(const Catenary& cat, double l_m, double h_m, std::vector<Eigen::Vector2d>& starts) {
+  const Eigen::Vector2d g = cat.initial_guess(l_m, h_m);
+  try {
+    const CatenarySolution cs = cat.solve(l_m, h_m);
+    if (cs.horizontal_N > 0.0) starts.emplace_back(cs.horizontal_N, cs.vertical_N);
+  } catch (const Error&) {
+  }
+  starts.emplace_back(g.x(), g.y());
+  starts.emplace_back(3.0 * g.x(), g.y());
+  starts.emplace_back(0.3 * g.x(), g.y());
+}
+
+// No start converged: NumericalError after a warm start (the solve from a good guess failed),
+// InputError otherwise (the line's data are the likelier cause).
+[[noreturn]] void throw_no_solution(const std::string& name, double l_m, double h_m, double rn_best, double tol,
+                                    const Eigen::Vector2d& best, bool warm) {
+  std::ostringstream os;
+  os.precision(8);
+  os << name << ": no static solution found for the multi-segment line (span " << l_m << " m, height " << h_m
+     << " m; best residual " << rn_best << " m > " << tol << " m at H = " << best.x() << " N, V = " << best.y()
+     << " N)";
+  if (warm) throw NumericalError(os.str());
+  throw InputError(os.str() + " - check the segment lengths, weights and the anchor position");
+}
+
 }  // namespace
 
 MultiSegmentLine::MultiSegmentLine(std::string name, MultiSegmentProperties props, const CatenaryOptions& options)
@@ -163,155 +264,26 @@ CatenarySolution MultiSegmentLine::solve(double l_m, double h_m, double H0_N, do
 
 MultiSegmentSolution MultiSegmentLine::solve_detailed(double l_m, double h_m, double H0_N, double V0_N) const {
   const double L = total_length_;
-  if (!(std::isfinite(l_m) && std::isfinite(h_m)) || l_m < 0.0 || h_m <= 0.0) {
-    std::ostringstream os;
-    os << name_ << ": invalid line geometry: horizontal span " << l_m << " m, fairlead height " << h_m
-       << " m above the anchor; expected a span >= 0 and a fairlead above the anchor";
-    throw InputError(os.str());
-  }
-  const double d = std::hypot(l_m, h_m);
-  const bool extensible = std::isfinite(compliance_) && compliance_ > 0.0;
-  const double d_max = extensible ? L * (1.0 + opt_.max_strain) : L;
-  if (d > d_max || (!extensible && d >= L)) {
-    std::ostringstream os;
-    os.precision(6);
-    os << name_ << ": the line (" << L << " m unstretched, " << p_.segments.size()
-       << " segments) cannot reach its anchor: the fairlead is " << d << " m from the anchor (horizontal " << l_m
-       << " m, vertical " << h_m << " m); expected a distance below " << d_max << " m ("
-       << 100.0 * opt_.max_strain << " % maximum strain) - check the anchor and fairlead positions and the segment lengths";
-    throw InputError(os.str());
-  }
-  double wsum = 0.0;  // total apparent weight [N]
-  for (std::size_t j = 0; j < p_.segments.size(); ++j) wsum += p_.segments[j].weight_per_length_Nm * p_.segments[j].length_m;
-  for (double W : p_.node_weight_N) wsum += W;
-  const double w_min = [&] {
-    double m = std::numeric_limits<double>::infinity();
-    for (const auto& s : p_.segments) m = std::min(m, s.weight_per_length_Nm);
-    return m;
-  }();
-  const double w_scale = std::max(wsum, w_min * L);
+  check_reach(name_, p_.segments.size(), L, compliance_, opt_, l_m, h_m);
+  const LineWeight lw = line_weight(p_, L);
   MultiSegmentSolution out;
-  Walk wk;
-
-  const auto finish = [&](double H, double V, int it) {
-    walk(H, V, wk, &out.segment_top_vertical_N);
-    CatenarySolution& s = out.line;
-    s.converged = true;
-    s.iterations = it;
-    s.horizontal_N = H;
-    s.vertical_N = V;
-    s.fairlead_tension_N = std::hypot(H, V);
-    s.anchor_horizontal_N = wk.anchor_H;
-    s.anchor_vertical_N = wk.anchor_V;
-    s.anchor_tension_N = std::hypot(wk.anchor_H, wk.anchor_V);
-    s.grounded_length_m = wk.grounded_length;
-    s.touchdown_distance_m = wk.grounded_length > 0.0 ? wk.grounded_span : 0.0;
-    const Eigen::Matrix2d& J = wk.jac;
-    const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
-    s.dHV_dlh << J(1, 1) / det, -J(0, 1) / det, -J(1, 0) / det, J(0, 0) / det;
-  };
-
-  if (p_.seabed_contact) {
-    // Slack limit H -> 0: the suspended part hangs vertically. Find V with h(H_s, V) = h by
-    // bisection (h increases with V); if the grounded remainder is longer than the span, the line
-    // pulls straight down with H = 0 (as Catenary::solve).
-    const double Hs = 1e-12 * w_scale;
-    double lo = 0.0, hi = std::max(wsum, w_min * L);
-    walk(Hs, hi, wk, nullptr);
-    if (wk.lh.y() >= h_m) {
-      for (int k = 0; k < 200 && hi - lo > 1e-14 * w_scale; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        walk(Hs, mid, wk, nullptr);
-        (wk.lh.y() < h_m ? lo : hi) = mid;
-      }
-      const double Vs = 0.5 * (lo + hi);
-      walk(Hs, Vs, wk, nullptr);
-      if (wk.grounded_length > 0.0 && l_m <= wk.lh.x()) {
-        walk(Hs, Vs, wk, &out.segment_top_vertical_N);
-        CatenarySolution& s = out.line;
-        s.converged = true;
-        s.vertical_N = Vs;
-        s.fairlead_tension_N = Vs;
-        s.grounded_length_m = wk.grounded_length;
-        s.touchdown_distance_m = l_m;
-        s.dHV_dlh(1, 1) = 1.0 / wk.jac(1, 1);
-        return out;
-      }
-    }
-  }
+  if (p_.seabed_contact && solve_hanging(l_m, h_m, lw.scale_N, out)) return out;
 
   const double tol = opt_.tolerance * L;
-  const double H_min = 1e-12 * w_scale;
+  const double H_min = 1e-12 * lw.scale_N;
   const Eigen::Vector2d target(l_m, h_m);
-  // Newton from (H, V); returns the final residual norm.
-  const auto newton = [&](double& H, double& V, int& it) {
-    walk(H, V, wk, nullptr);
-    Eigen::Vector2d r = wk.lh - target;
-    Eigen::Matrix2d J = wk.jac;
-    double rn = r.lpNorm<Eigen::Infinity>();
-    it = 0;
-    while (rn >= tol && it < opt_.max_iterations) {
-      ++it;
-      const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
-      if (!(std::abs(det) > 0.0 && std::isfinite(det))) break;
-      Eigen::Vector2d step(-(J(1, 1) * r.x() - J(0, 1) * r.y()) / det, -(-J(1, 0) * r.x() + J(0, 0) * r.y()) / det);
-      double alpha = 1.0;
-      if (H + step.x() < 0.1 * H) alpha = std::min(alpha, 0.9 * H / -step.x());
-      if (p_.seabed_contact && V + step.y() < 0.1 * V) alpha = std::min(alpha, 0.9 * V / -step.y());
-      if (!p_.seabed_contact && std::abs(step.y()) > 10.0 * (std::abs(V) + H))
-        alpha = std::min(alpha, 10.0 * (std::abs(V) + H) / std::abs(step.y()));
-      double Hn = H, Vn = V, rnn = rn;
-      Eigen::Vector2d rnew;
-      for (int ls = 0; ls < 40; ++ls) {
-        Hn = std::max(H + alpha * step.x(), H_min);
-        Vn = V + alpha * step.y();
-        if (p_.seabed_contact) Vn = std::max(Vn, H_min);
-        walk(Hn, Vn, wk, nullptr);
-        rnew = wk.lh - target;
-        rnn = rnew.lpNorm<Eigen::Infinity>();
-        if (std::isfinite(rnn) && rnn < (1.0 - 1e-4 * alpha) * rn) break;
-        alpha *= 0.5;
-      }
-      if (!(std::isfinite(rnn) && rnn < rn)) break;
-      H = Hn;
-      V = Vn;
-      J = wk.jac;
-      r = rnew;
-      rn = rnn;
-    }
-    return rn;
-  };
-
   const bool warm = std::isfinite(H0_N) && std::isfinite(V0_N) && H0_N > 0.0 && (V0_N > 0.0 || !p_.seabed_contact);
   std::vector<Eigen::Vector2d> starts;
   if (warm) starts.emplace_back(H0_N, V0_N);
-  {
-    // An equivalent single catenary (total length, mean weight, series compliance) gives the start.
-    CatenaryProperties eq;
-    eq.length_m = L;
-    eq.weight_per_length_Nm = std::max(wsum / L, 0.1 * w_min);
-    eq.ea_N = extensible ? L / compliance_ : std::numeric_limits<double>::infinity();
-    eq.seabed_friction = p_.seabed_friction;
-    eq.seabed_contact = p_.seabed_contact;
-    const Catenary cat(name_, eq, opt_);
-    const Eigen::Vector2d g = cat.initial_guess(l_m, h_m);
-    try {
-      const CatenarySolution cs = cat.solve(l_m, h_m);
-      if (cs.horizontal_N > 0.0) starts.emplace_back(cs.horizontal_N, cs.vertical_N);
-    } catch (const Error&) {
-    }
-    starts.emplace_back(g.x(), g.y());
-    starts.emplace_back(3.0 * g.x(), g.y());
-    starts.emplace_back(0.3 * g.x(), g.y());
-  }
+  add_catenary_starts(Catenary(name_, equivalent_catenary(p_, L, compliance_, lw), opt_), l_m, h_m, starts);
   double rn_best = std::numeric_limits<double>::infinity();
   Eigen::Vector2d best(0.0, 0.0);
   for (const Eigen::Vector2d& s0 : starts) {
     double H = std::max(s0.x(), H_min), V = p_.seabed_contact ? std::max(s0.y(), H_min) : s0.y();
     int it = 0;
-    const double rn = newton(H, V, it);
+    const double rn = newton(target, tol, H_min, H, V, it);
     if (rn < tol) {
-      finish(H, V, it);
+      fill_solution(H, V, it, out);
       return out;
     }
     if (rn < rn_best) {
@@ -319,13 +291,90 @@ MultiSegmentSolution MultiSegmentLine::solve_detailed(double l_m, double h_m, do
       best = {H, V};
     }
   }
-  std::ostringstream os;
-  os.precision(8);
-  os << name_ << ": no static solution found for the multi-segment line (span " << l_m << " m, height " << h_m
-     << " m; best residual " << rn_best << " m > " << tol << " m at H = " << best.x() << " N, V = " << best.y()
-     << " N)";
-  if (warm) throw NumericalError(os.str());
-  throw InputError(os.str() + " - check the segment lengths, weights and the anchor position");
+  throw_no_solution(name_, l_m, h_m, rn_best, tol, best, warm);
+}
+
+bool MultiSegmentLine::solve_hanging(double l_m, double h_m, double w_scale, MultiSegmentSolution& out) const {
+  // Slack limit H -> 0: the suspended part hangs vertically. Find V with h(H_s, V) = h by
+  // bisection (h increases with V); if the grounded remainder is longer than the span, the line
+  // pulls straight down with H = 0 (as Catenary::solve).
+  Walk wk;
+  const double Hs = 1e-12 * w_scale;
+  double lo = 0.0, hi = w_scale;  // w_scale = max(total weight, lightest weight per length x length)
+  walk(Hs, hi, wk, nullptr);
+  if (!(wk.lh.y() >= h_m)) return false;
+  for (int k = 0; k < 200 && hi - lo > 1e-14 * w_scale; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    walk(Hs, mid, wk, nullptr);
+    (wk.lh.y() < h_m ? lo : hi) = mid;
+  }
+  const double Vs = 0.5 * (lo + hi);
+  walk(Hs, Vs, wk, nullptr);
+  if (!(wk.grounded_length > 0.0 && l_m <= wk.lh.x())) return false;
+  walk(Hs, Vs, wk, &out.segment_top_vertical_N);
+  CatenarySolution& s = out.line;
+  s.converged = true;
+  s.vertical_N = Vs;
+  s.fairlead_tension_N = Vs;
+  s.grounded_length_m = wk.grounded_length;
+  s.touchdown_distance_m = l_m;
+  s.dHV_dlh(1, 1) = 1.0 / wk.jac(1, 1);
+  return true;
+}
+
+double MultiSegmentLine::newton(const Eigen::Vector2d& target, double tol, double H_min, double& H, double& V,
+                                int& it) const {
+  Walk wk;
+  walk(H, V, wk, nullptr);
+  Eigen::Vector2d r = wk.lh - target;
+  Eigen::Matrix2d J = wk.jac;
+  double rn = r.lpNorm<Eigen::Infinity>();
+  it = 0;
+  while (rn >= tol && it < opt_.max_iterations) {
+    ++it;
+    const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
+    if (!(std::abs(det) > 0.0 && std::isfinite(det))) break;
+    Eigen::Vector2d step(-(J(1, 1) * r.x() - J(0, 1) * r.y()) / det, -(-J(1, 0) * r.x() + J(0, 0) * r.y()) / det);
+    double alpha = step_fraction(H, V, step, p_.seabed_contact);
+    double Hn = H, Vn = V, rnn = rn;
+    Eigen::Vector2d rnew;
+    for (int ls = 0; ls < 40; ++ls) {
+      Hn = std::max(H + alpha * step.x(), H_min);
+      Vn = V + alpha * step.y();
+      if (p_.seabed_contact) Vn = std::max(Vn, H_min);
+      walk(Hn, Vn, wk, nullptr);
+      rnew = wk.lh - target;
+      rnn = rnew.lpNorm<Eigen::Infinity>();
+      if (std::isfinite(rnn) && rnn < (1.0 - 1e-4 * alpha) * rn) break;
+      alpha *= 0.5;
+    }
+    if (!(std::isfinite(rnn) && rnn < rn)) break;
+    H = Hn;
+    V = Vn;
+    J = wk.jac;
+    r = rnew;
+    rn = rnn;
+  }
+  return rn;
+}
+
+void MultiSegmentLine::fill_solution(double H, double V, int it, MultiSegmentSolution& out) const {
+  Walk wk;
+  walk(H, V, wk, &out.segment_top_vertical_N);
+  CatenarySolution& s = out.line;
+  s.converged = true;
+  s.iterations = it;
+  s.horizontal_N = H;
+  s.vertical_N = V;
+  s.fairlead_tension_N = std::hypot(H, V);
+  s.anchor_horizontal_N = wk.anchor_H;
+  s.anchor_vertical_N = wk.anchor_V;
+  s.anchor_tension_N = std::hypot(wk.anchor_H, wk.anchor_V);
+  s.grounded_length_m = wk.grounded_length;
+  s.touchdown_distance_m = wk.grounded_length > 0.0 ? wk.grounded_span : 0.0;
+  const Eigen::Matrix2d& J = wk.jac;
+  const double det = J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
+  s.dHV_dlh << J(1, 1) / det, -J(0, 1) / det, -J(1, 0) / det, J(0, 0) / det;
 }
 
 std::vector<Eigen::Vector2d> MultiSegmentLine::shape(const CatenarySolution& sol, int n_per_segment) const {

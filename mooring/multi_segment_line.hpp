@@ -130,6 +130,16 @@ class MultiSegmentLine {
     double grounded_span = 0.0;  ///< horizontal span of the grounded part (stretched) [m]
   };
   void walk(double H, double V, Walk& out, std::vector<double>* v_top) const;
+  /// solve_detailed's steps. The slack limit with seabed contact: true (and `out` filled) if the
+  /// line hangs straight down from the fairlead with H = 0, the rest of it on the seabed.
+  /// `w_scale` [N]: the force scale (line_weight in the .cpp).
+  bool solve_hanging(double l_m, double h_m, double w_scale, MultiSegmentSolution& out) const;
+  /// Newton from (H, V) [N] towards the fairlead at `target` [m], damped and backtracked, H (and V
+  /// with seabed contact) kept >= H_min [N]; returns the final residual norm [m], `it` the
+  /// iterations taken. Converged when below `tol` [m].
+  double newton(const Eigen::Vector2d& target, double tol, double H_min, double& H, double& V, int& it) const;
+  /// The solution at the converged (H, V): the tensions, grounded length and d(H,V)/d(l,h).
+  void fill_solution(double H, double V, int it, MultiSegmentSolution& out) const;
   double node_weight(std::size_t k) const { return k < p_.node_weight_N.size() ? p_.node_weight_N[k] : 0.0; }
 
   std::string name_;
