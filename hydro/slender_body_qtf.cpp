@@ -57,7 +57,6 @@ struct Kin {
 struct Wave {
   double omega = 0.0, k = 0.0, cb = 1.0, sb = 0.0;
   double h = 1.0, level = 0.0, rho = 1025.0, g = 9.80665;
-  cd mcf = 1.0;  ///< MacCamy-Fuchs factor for the member being evaluated (set per member)
 
   Kin at(const Vec3& r) const {
     Kin s;
@@ -179,149 +178,226 @@ SlenderBodyDrift::SlenderBodyDrift(const HullDefinition& hull, const SeaEnvironm
   }
 }
 
+namespace {
+
+/// The incident wave of unit amplitude, frequency `omega` [rad/s], towards `heading` [rad].
+Wave incident_wave(double omega, double heading, const SeaEnvironment& env) {
+  Wave w;
+  w.omega = omega;
+  w.h = env.column_m();
+  w.k = wavenumber(omega, w.h, env.gravity_ms2);
+  w.cb = std::cos(heading);
+  w.sb = std::sin(heading);
+  w.level = env.mean_level_m;
+  w.rho = env.density_kgm3;
+  w.g = env.gravity_ms2;
+  return w;
+}
+
+/// The MacCamy-Fuchs factor of a circular member of `radius` [m] in the wave `w` towards `heading`.
+cd maccamy_fuchs_factor(const Wave& w, double heading, const SeaEnvironment& env, double radius) {
+  WaveComponent c;
+  c.amplitude_m = 1.0;
+  c.omega_rads = w.omega;
+  c.wavenumber_radm = w.k;
+  c.direction_rad = heading;
+  return WaveField({c}, env, Stretching::none).maccamy_fuchs_factors(radius)[0];
+}
+
+/// The body's first-order motion per unit wave amplitude: X, Theta of the reference point, Omega =
+/// i w Theta and its cross-product matrix [Omega x].
+struct BodyMotion {
+  Vec3 ref = Vec3::Zero();
+  Vec3c X = Vec3c::Zero(), Th = Vec3c::Zero(), Om = Vec3c::Zero();
+  Mat3c skew_om = Mat3c::Zero();
+  /// The displacement xi at r.
+  Vec3c xi_at(const Vec3& r) const { return X + cross(Th, (r - ref).cast<cd>()); }
+};
+
+/// `rao` null: a fixed body.
+BodyMotion body_motion(double omega, const Vec6c* rao, const Vec3& ref) {
+  const cd I(0.0, 1.0);
+  BodyMotion b;
+  b.ref = ref;
+  b.X = rao ? Vec3c(rao->head<3>()) : Vec3c::Zero();
+  b.Th = rao ? Vec3c(rao->tail<3>()) : Vec3c::Zero();
+  b.Om = I * omega * b.Th;
+  b.skew_om << 0.0, -b.Om.z(), b.Om.y(), b.Om.z(), 0.0, -b.Om.x(), -b.Om.y(), b.Om.x(), 0.0;
+  return b;
+}
+
+/// The loads of each term, summed as force and moment about the reference point.
+struct TermSums {
+  SlenderTermLoads& out;
+  const BodyMotion& body;
+  void add(SlenderTerm t, const Vec3& r, const Vec3& f) {
+    Vec6& o = out[static_cast<std::size_t>(t)];
+    o.head<3>() += f;
+    o.tail<3>() += (r - body.ref).cross(f);
+  }
+  // The lever arm of a first-order load turning with the body: mean of (theta x r) x F.
+  void lever(const Vec3& r, const Vec3c& F1) {
+    const Vec3c arm = cross(body.Th, (r - body.ref).cast<cd>());
+    const Vec3c m = cross(arm, F1.conjugate());
+    out[static_cast<std::size_t>(SlenderTerm::load_rotation)].tail<3>() += 0.5 * m.real();
+  }
+};
+
+/// A member as its loads see it: axis q, section axes and coefficients, the projections normal to
+/// the axis (Pn), of inertia (Pm) and of added mass (Pa), and the MacCamy-Fuchs factor at this
+/// frequency (1 if the member has none).
+struct MemberFrame {
+  Vec3 q = Vec3::Zero(), e1 = Vec3::Zero(), e2 = Vec3::Zero();
+  double area = 0.0, cm1 = 0.0, cm2 = 0.0, ca1 = 0.0, ca2 = 0.0;
+  bool flooded = false;
+  cd mcf = 1.0;
+  Mat3 Pn = Mat3::Zero(), Pm = Mat3::Zero(), Pa = Mat3::Zero();
+  Vec3c qc = Vec3c::Zero();
+  // The incident acceleration and its gradient as the member's first-order inertia load sees
+  // them: MacCamy-Fuchs factor on the horizontal components.
+  Vec3c mcf_rows(Vec3c v) const {
+    v.x() *= mcf;
+    v.y() *= mcf;
+    return v;
+  }
+};
+
+MemberFrame with_projections(MemberFrame f) {
+  f.Pn = Mat3::Identity() - f.q * f.q.transpose();
+  f.Pm = f.cm1 * f.e1 * f.e1.transpose() + f.cm2 * f.e2 * f.e2.transpose();
+  f.Pa = f.ca1 * f.e1 * f.e1.transpose() + f.ca2 * f.e2 * f.e2.transpose();
+  f.qc = f.q.cast<cd>();
+  return f;
+}
+
+/// The terms on the strip at `r` of wet length `length` [m].
+void add_strip_terms(const Wave& w, const BodyMotion& body, const MemberFrame& m, const Vec3& r, double length,
+                     TermSums& sums) {
+  const double rho = w.rho, omega = w.omega;
+  const cd I(0.0, 1.0);
+  const Mat3& Pn = m.Pn;
+  const Mat3& Pm = m.Pm;
+  const Mat3& Pa = m.Pa;
+  const Vec3c& qc = m.qc;
+  const Kin k = w.at(r);
+  const double V = m.area * length;
+  const Vec3c xi = body.xi_at(r), v = I * omega * xi, ab = -omega * omega * xi;
+  const Vec3c urel = k.u - v;
+  const Vec3c ur = Pn.cast<cd>() * urel;
+  const cd wr = qc.cwiseProduct(urel).sum();
+  // convective
+  sums.add(SlenderTerm::convective, r, rho * V * Pm * (0.5 * (k.grad * k.u.conjugate()).real()));
+  // axial divergence
+  const cd div = qc.cwiseProduct(k.grad * qc).sum();
+  sums.add(SlenderTerm::axial_divergence, r, rho * V * Pa * mean_vs(ur, div));
+  // Rainey's body-rotation terms (the second line vanishes for equal Ca in both axes).
+  const Mat3c Vm = k.grad + body.skew_om;
+  const Vec3c Pa_ur = Pa.cast<cd>() * ur;
+  Vec3 fr = -2.0 * rho * V * Pa * mean_vs(cross(body.Om, qc), wr);
+  fr += rho * V * (Pn * (0.5 * (Vm * Pa_ur.conjugate()).real()) - Pa * (0.5 * (Vm * ur.conjugate()).real()));
+  sums.add(SlenderTerm::rainey_rotation, r, fr);
+  // motion in the gradient of the first-order inertia load
+  const Mat3c Ga = I * omega * k.grad;
+  sums.add(SlenderTerm::motion_gradient, r, rho * V * Pm * (0.5 * (m.mcf_rows(Ga * xi.conjugate()))).real());
+  // rotation of the first-order strip load with the body
+  const Vec3c a1 = m.mcf_rows(I * omega * k.u);
+  const Vec3c f1 = rho * V * (Pm.cast<cd>() * a1 - Pa.cast<cd>() * ab);
+  const Vec3c drot = rho * V *
+                     (rotated_projection(m.e1, m.cm1, m.e2, m.cm2, body.Th, a1.conjugate()) -
+                      rotated_projection(m.e1, m.ca1, m.e2, m.ca2, body.Th, ab.conjugate()));
+  sums.add(SlenderTerm::load_rotation, r, 0.5 * drot.real());
+  sums.lever(r, f1);
+}
+
+/// The terms on the submerged end at `r`: `sign` +1 at end a, -1 at end b; `fk_area` Cp A [m^2];
+/// `added_mass` the axial end added mass [kg].
+void add_end_terms(const Wave& w, const BodyMotion& body, const MemberFrame& m, const Vec3& r, double sign,
+                   double fk_area, double added_mass, TermSums& sums) {
+  const double rho = w.rho, omega = w.omega;
+  const cd I(0.0, 1.0);
+  const Mat3& Pn = m.Pn;
+  const Mat3& Pa = m.Pa;
+  const Vec3c& qc = m.qc;
+  const Kin k = w.at(r);
+  const Vec3c xi = body.xi_at(r), v = I * omega * xi, ab = -omega * omega * xi;
+  const Vec3c urel = k.u - v;
+  const Vec3c ur = Pn.cast<cd>() * urel;
+  const cd wr = qc.cwiseProduct(urel).sum();
+  const Vec3c a = I * omega * k.u;
+  // convective: quadratic incident pressure on the end, end added mass's (u.grad)u
+  const double p2 = -0.5 * rho * mean_dot(k.u, k.u);
+  const double conv_ax = 0.5 * (qc.cwiseProduct(k.grad * k.u.conjugate()).sum()).real();
+  sums.add(SlenderTerm::convective, r, (sign * fk_area * p2 + added_mass * conv_ax) * m.q);
+  // Rainey's end loads: cross-flow suction, axial momentum flux of the added-mass flow
+  const double suction = -0.5 * rho * mean_dot(ur, Pa.cast<cd>() * ur);
+  sums.add(SlenderTerm::end_loads, r, sign * m.area * suction * m.q + sign * rho * m.area * Pa * mean_vs(ur, wr));
+  // end pressure and end added mass at the displaced end
+  const double dp = 0.5 * (k.grad_p.cwiseProduct(xi.conjugate()).sum()).real();
+  const double da = 0.5 * (qc.cwiseProduct(I * omega * k.grad * xi.conjugate()).sum()).real();
+  sums.add(SlenderTerm::motion_gradient, r, (sign * fk_area * dp + added_mass * da) * m.q);
+  // rotation of the end loads with the axis
+  const Vec3c dq = cross(body.Th, qc);
+  const cd arel = qc.cwiseProduct(a - ab).sum();
+  Vec3 fr = sign * fk_area * mean_vs(dq, k.p);
+  fr += added_mass * (mean_vs(dq, arel) + 0.5 * (dq.cwiseProduct((a - ab).conjugate()).sum()).real() * m.q);
+  sums.add(SlenderTerm::load_rotation, r, fr);
+  sums.lever(r, (sign * fk_area * k.p + added_mass * arel) * qc);
+}
+
+/// The terms at the member's SWL crossing `r` (members piercing the surface).
+void add_waterline_terms(const Wave& w, const BodyMotion& body, const MemberFrame& m, const Vec3& r,
+                         TermSums& sums) {
+  const double rho = w.rho, g = w.g, omega = w.omega;
+  const cd I(0.0, 1.0);
+  const Mat3& Pn = m.Pn;
+  const Mat3& Pm = m.Pm;
+  const Mat3& Pa = m.Pa;
+  const Vec3c& qc = m.qc;
+  const Kin k = w.at(r);
+  const Vec3c xi = body.xi_at(r), v = I * omega * xi, ab = -omega * omega * xi;
+  const double qz = std::abs(m.q.z());
+  const cd dL = (k.eta - xi.z()) / qz;
+  const Vec3 zn = Pn * Vec3::UnitZ();
+  const Vec3c a1 = m.mcf_rows(I * omega * k.u);
+  const Vec3c f1 = m.area * rho * (Pm.cast<cd>() * a1 - Pa.cast<cd>() * ab);
+  sums.add(SlenderTerm::relative_elevation, r, mean_vs(f1, dL));
+  // The dynamic pressure rho g z_c on the wedge between the waterline cut (horizontal, through
+  // the crossing at height z_c) and the section normal to the axis there: the load
+  // rho g z_c A z_n / |q_z|, z_n = z - q_z q; second order: the elevation at the displaced
+  // crossing times the mean geometry, the elevation times the turned geometry.
+  if (!m.flooded) {
+    const Vec3c dq = cross(body.Th, qc);
+    const cd dqz = dq.z();
+    const double sz = m.q.z() > 0.0 ? 1.0 : -1.0;
+    const Vec3c dzn = -dqz * qc - m.q.z() * dq;                                // d(z_n)
+    const Vec3c dgeo = dzn / qz - (sz * dqz / (qz * qz)) * zn.cast<cd>();      // d(z_n / |q_z|)
+    const Vec3c shift = xi + (dL * sz) * qc;                                   // crossing's displacement
+    const cd grad_eta_dot = -I * w.k * k.eta * (w.cb * std::conj(shift.x()) + w.sb * std::conj(shift.y()));
+    const Vec3 fw = rho * g * m.area * (mean_vs(dgeo, k.eta) + 0.5 * grad_eta_dot.real() * zn / qz);
+    sums.add(SlenderTerm::waterline_wedge, r, fw);
+  }
+  const Vec3c ur = Pn.cast<cd>() * (k.u - v);
+  const Vec3c Pa_ur = Pa.cast<cd>() * ur;
+  const Vec3 W = rho * m.area / qz * (mean_vs(Pa_ur, ur.z()) - 0.5 * mean_dot(ur, Pa_ur) * zn);
+  sums.add(SlenderTerm::surface_intersection, r, W);
+}
+
+}  // namespace
+
 SlenderTermLoads SlenderBodyDrift::mean_load_terms(double omega, double heading, const Vec6c* rao) const {
   SlenderTermLoads out;
   for (Vec6& v : out) v.setZero();
   if (!(omega > 0.0)) return out;
-  Wave w;
-  w.omega = omega;
-  w.h = env_.column_m();
-  w.k = wavenumber(omega, w.h, env_.gravity_ms2);
-  w.cb = std::cos(heading);
-  w.sb = std::sin(heading);
-  w.level = env_.mean_level_m;
-  w.rho = env_.density_kgm3;
-  w.g = env_.gravity_ms2;
-  const double rho = w.rho, g = w.g;
-  const cd I(0.0, 1.0);
-  const Vec3c X = rao ? Vec3c(rao->head<3>()) : Vec3c::Zero();
-  const Vec3c Th = rao ? Vec3c(rao->tail<3>()) : Vec3c::Zero();
-  const Vec3c Om = I * omega * Th;
-  const Mat3c skew_om = [&] {
-    Mat3c s;
-    s << 0.0, -Om.z(), Om.y(), Om.z(), 0.0, -Om.x(), -Om.y(), Om.x(), 0.0;
-    return s;
-  }();
-  auto xi_at = [&](const Vec3& r) -> Vec3c { return X + cross(Th, (r - ref_).cast<cd>()); };
-  auto add = [&](SlenderTerm t, const Vec3& r, const Vec3& f) {
-    Vec6& o = out[static_cast<std::size_t>(t)];
-    o.head<3>() += f;
-    o.tail<3>() += (r - ref_).cross(f);
-  };
-  // The lever arm of a first-order load turning with the body: mean of (theta x r) x F.
-  auto lever = [&](const Vec3& r, const Vec3c& F1) {
-    const Vec3c arm = cross(Th, (r - ref_).cast<cd>());
-    const Vec3c m = cross(arm, F1.conjugate());
-    out[static_cast<std::size_t>(SlenderTerm::load_rotation)].tail<3>() += 0.5 * m.real();
-  };
+  const Wave w = incident_wave(omega, heading, env_);
+  const BodyMotion body = body_motion(omega, rao, ref_);
+  TermSums sums{out, body};
   for (const Member& m : members_) {
-    if (m.maccamy_fuchs) {
-      WaveComponent c;
-      c.amplitude_m = 1.0;
-      c.omega_rads = omega;
-      c.wavenumber_radm = w.k;
-      c.direction_rad = heading;
-      w.mcf = WaveField({c}, env_, Stretching::none).maccamy_fuchs_factors(m.radius)[0];
-    } else {
-      w.mcf = 1.0;
-    }
-    const Mat3 Pn = Mat3::Identity() - m.q * m.q.transpose();
-    const Mat3 Pm = m.cm1 * m.e1 * m.e1.transpose() + m.cm2 * m.e2 * m.e2.transpose();
-    const Mat3 Pa = m.ca1 * m.e1 * m.e1.transpose() + m.ca2 * m.e2 * m.e2.transpose();
-    const Vec3c qc = m.q.cast<cd>();
-    // The incident acceleration and its gradient as the member's first-order inertia load sees
-    // them: MacCamy-Fuchs factor on the horizontal components.
-    auto mcf_rows = [&](Vec3c v) {
-      v.x() *= w.mcf;
-      v.y() *= w.mcf;
-      return v;
-    };
-    for (const Strip& s : m.strips) {
-      const Kin k = w.at(s.r);
-      const double V = m.area * s.length;
-      const Vec3c xi = xi_at(s.r), v = I * omega * xi, ab = -omega * omega * xi;
-      const Vec3c urel = k.u - v;
-      const Vec3c ur = Pn.cast<cd>() * urel;
-      const cd wr = qc.cwiseProduct(urel).sum();
-      // convective
-      add(SlenderTerm::convective, s.r, rho * V * Pm * (0.5 * (k.grad * k.u.conjugate()).real()));
-      // axial divergence
-      const cd div = qc.cwiseProduct(k.grad * qc).sum();
-      add(SlenderTerm::axial_divergence, s.r, rho * V * Pa * mean_vs(ur, div));
-      // Rainey's body-rotation terms (the second line vanishes for equal Ca in both axes).
-      const Mat3c Vm = k.grad + skew_om;
-      const Vec3c Pa_ur = Pa.cast<cd>() * ur;
-      Vec3 fr = -2.0 * rho * V * Pa * mean_vs(cross(Om, qc), wr);
-      fr += rho * V * (Pn * (0.5 * (Vm * Pa_ur.conjugate()).real()) - Pa * (0.5 * (Vm * ur.conjugate()).real()));
-      add(SlenderTerm::rainey_rotation, s.r, fr);
-      // motion in the gradient of the first-order inertia load
-      const Mat3c Ga = I * omega * k.grad;
-      add(SlenderTerm::motion_gradient, s.r, rho * V * Pm * (0.5 * (mcf_rows(Ga * xi.conjugate()))).real());
-      // rotation of the first-order strip load with the body
-      const Vec3c a1 = mcf_rows(I * omega * k.u);
-      const Vec3c f1 = rho * V * (Pm.cast<cd>() * a1 - Pa.cast<cd>() * ab);
-      const Vec3c drot = rho * V *
-                         (rotated_projection(m.e1, m.cm1, m.e2, m.cm2, Th, a1.conjugate()) -
-                          rotated_projection(m.e1, m.ca1, m.e2, m.ca2, Th, ab.conjugate()));
-      add(SlenderTerm::load_rotation, s.r, 0.5 * drot.real());
-      lever(s.r, f1);
-    }
-    for (const End& e : m.ends) {
-      const Kin k = w.at(e.r);
-      const Vec3c xi = xi_at(e.r), v = I * omega * xi, ab = -omega * omega * xi;
-      const Vec3c urel = k.u - v;
-      const Vec3c ur = Pn.cast<cd>() * urel;
-      const cd wr = qc.cwiseProduct(urel).sum();
-      const Vec3c a = I * omega * k.u;
-      // convective: quadratic incident pressure on the end, end added mass's (u.grad)u
-      const double p2 = -0.5 * rho * mean_dot(k.u, k.u);
-      const double conv_ax = 0.5 * (qc.cwiseProduct(k.grad * k.u.conjugate()).sum()).real();
-      add(SlenderTerm::convective, e.r, (e.sign * e.fk_area * p2 + e.added_mass * conv_ax) * m.q);
-      // Rainey's end loads: cross-flow suction, axial momentum flux of the added-mass flow
-      const double suction = -0.5 * rho * mean_dot(ur, Pa.cast<cd>() * ur);
-      add(SlenderTerm::end_loads, e.r, e.sign * m.area * suction * m.q + e.sign * rho * m.area * Pa * mean_vs(ur, wr));
-      // end pressure and end added mass at the displaced end
-      const double dp = 0.5 * (k.grad_p.cwiseProduct(xi.conjugate()).sum()).real();
-      const double da = 0.5 * (qc.cwiseProduct(I * omega * k.grad * xi.conjugate()).sum()).real();
-      add(SlenderTerm::motion_gradient, e.r, (e.sign * e.fk_area * dp + e.added_mass * da) * m.q);
-      // rotation of the end loads with the axis
-      const Vec3c dq = cross(Th, qc);
-      const cd arel = qc.cwiseProduct(a - ab).sum();
-      Vec3 fr = e.sign * e.fk_area * mean_vs(dq, k.p);
-      fr += e.added_mass * (mean_vs(dq, arel) + 0.5 * (dq.cwiseProduct((a - ab).conjugate()).sum()).real() * m.q);
-      add(SlenderTerm::load_rotation, e.r, fr);
-      lever(e.r, (e.sign * e.fk_area * k.p + e.added_mass * arel) * qc);
-    }
-    if (m.pierces) {
-      const Vec3& r = m.waterline;
-      const Kin k = w.at(r);
-      const Vec3c xi = xi_at(r), v = I * omega * xi, ab = -omega * omega * xi;
-      const double qz = std::abs(m.q.z());
-      const cd dL = (k.eta - xi.z()) / qz;
-      const Vec3 zn = Pn * Vec3::UnitZ();
-      const Vec3c a1 = mcf_rows(I * omega * k.u);
-      const Vec3c f1 = m.area * rho * (Pm.cast<cd>() * a1 - Pa.cast<cd>() * ab);
-      add(SlenderTerm::relative_elevation, r, mean_vs(f1, dL));
-      // The dynamic pressure rho g z_c on the wedge between the waterline cut (horizontal, through
-      // the crossing at height z_c) and the section normal to the axis there: the load
-      // rho g z_c A z_n / |q_z|, z_n = z - q_z q; second order: the elevation at the displaced
-      // crossing times the mean geometry, the elevation times the turned geometry.
-      if (!m.flooded) {
-        const Vec3c dq = cross(Th, qc);
-        const cd dqz = dq.z();
-        const double sz = m.q.z() > 0.0 ? 1.0 : -1.0;
-        const Vec3c dzn = -dqz * qc - m.q.z() * dq;                                // d(z_n)
-        const Vec3c dgeo = dzn / qz - (sz * dqz / (qz * qz)) * zn.cast<cd>();      // d(z_n / |q_z|)
-        const Vec3c shift = xi + (dL * sz) * qc;                                   // crossing's displacement
-        const cd grad_eta_dot = -I * w.k * k.eta * (w.cb * std::conj(shift.x()) + w.sb * std::conj(shift.y()));
-        const Vec3 fw = rho * g * m.area * (mean_vs(dgeo, k.eta) + 0.5 * grad_eta_dot.real() * zn / qz);
-        add(SlenderTerm::waterline_wedge, r, fw);
-      }
-      const Vec3c ur = Pn.cast<cd>() * (k.u - v);
-      const Vec3c Pa_ur = Pa.cast<cd>() * ur;
-      const Vec3 W = rho * m.area / qz * (mean_vs(Pa_ur, ur.z()) - 0.5 * mean_dot(ur, Pa_ur) * zn);
-      add(SlenderTerm::surface_intersection, r, W);
-    }
+    const cd mcf = m.maccamy_fuchs ? maccamy_fuchs_factor(w, heading, env_, m.radius) : cd(1.0);
+    const MemberFrame f = with_projections({.q = m.q, .e1 = m.e1, .e2 = m.e2, .area = m.area, .cm1 = m.cm1,
+                                            .cm2 = m.cm2, .ca1 = m.ca1, .ca2 = m.ca2, .flooded = m.flooded, .mcf = mcf});
+    for (const Strip& s : m.strips) add_strip_terms(w, body, f, s.r, s.length, sums);
+    for (const End& e : m.ends) add_end_terms(w, body, f, e.r, e.sign, e.fk_area, e.added_mass, sums);
+    if (m.pierces) add_waterline_terms(w, body, f, m.waterline, sums);
   }
   return out;
 }
