@@ -123,20 +123,41 @@ void RotorAero::evaluate_impl(const RotorKinematics& kin, const WindField& wind,
   const int N = static_cast<int>(def_.blade.nodes.size());
   if (out.n_blades != B || out.n_nodes != N || out.nodes.size() != static_cast<std::size_t>(B * N))
     throw Error("RotorAero::evaluate: the output was not made by this rotor's make_output()");
+  if (def_.tower.influences_inflow() && (kin.tower.top_m - kin.tower.base_m).norm() < 1e-6)
+    throw Error("RotorAero::evaluate: tower influence is on but kin.tower (the tower's axis) is not set");
+  out.time_s = t_s;
+  const DiscInflow disc = node_inflow(kin, wind, t_s, out);
+  const double a_sum = solve_induction(kin, disc.skew_dir, out);
+  // The unsteady models only: the induction and the lift from the states (only read).
+  const bool dbemt = def_.dynamic_inflow.on() && state != nullptr;
+  const bool dstall = def_.dynamic_stall.on() && state != nullptr;
+  if (dbemt || dstall) {
+    const DynamicInflowOptions& di = def_.dynamic_inflow;
+    const double tau1 = di.tau1_const_s > 0.0
+                            ? di.tau1_const_s
+                            : oye_tau1_s(a_sum / (B * N), disc.r_tip_blade1_m, out.v_avg_xh_ms);
+    out.tau1_s = dbemt ? tau1 : 0.0;
+    apply_unsteady(kin, t_s, *state, dbemt, dstall, tau1, out);
+  } else {
+    out.tau1_s = 0.0;
+  }
+  integrate_loads(kin, out);
+  rotor_coefficients(kin, disc.r_tip_blade1_m, out);
+}
+
+// Pass 1: kinematics and undisturbed relative wind at every node (with the tower's influence on
+// the inflow if on); disc average (AeroDyn V_DiskAvg, from the undisturbed wind).
+RotorAero::DiscInflow RotorAero::node_inflow(const RotorKinematics& kin, const WindField& wind, double t_s,
+                                             RotorAeroOutput& out) const {
+  const int B = def_.n_blades;
+  const int N = static_cast<int>(def_.blade.nodes.size());
   const Mat3& S = kin.shaft_orientation;
   const Vec3 xs = S.col(0);
   const Vec3 omega_rot = kin.rotor_speed_rads * xs;
   const auto& nodes = def_.blade.nodes;
-  const double rho = def_.air_density_kgm3;
   const bool tower_on = def_.tower.influences_inflow();
-  if (tower_on && (kin.tower.top_m - kin.tower.base_m).norm() < 1e-6)
-    throw Error("RotorAero::evaluate: tower influence is on but kin.tower (the tower's axis) is not set");
-  out.time_s = t_s;
-
-  // Pass 1: kinematics and undisturbed relative wind at every node (with the tower's influence on
-  // the inflow if on); disc average (AeroDyn V_DiskAvg, from the undisturbed wind).
+  DiscInflow disc;
   Vec3 v_sum = Vec3::Zero();
-  double r_tip_blade1 = 0.0;
   for (int k = 0; k < B; ++k) {
     const double psi = kin.azimuth_rad + 2.0 * kPi * k / B;
     const BladeFrame f = blade_frame(S, psi, def_.precone_rad);
@@ -157,7 +178,7 @@ void RotorAero::evaluate_impl(const RotorKinematics& kin, const WindField& wind,
       }
       o.vx_ms = v_rel.dot(f.e_n);
       o.vy_ms = -v_rel.dot(f.e_t);
-      if (k == 0 && j == N - 1) r_tip_blade1 = local_radius(r, xs);
+      if (k == 0 && j == N - 1) disc.r_tip_blade1_m = local_radius(r, xs);
     }
   }
   const Vec3 v_avg = v_sum / static_cast<double>(B * N);
@@ -165,9 +186,17 @@ void RotorAero::evaluate_impl(const RotorKinematics& kin, const WindField& wind,
   const Vec3 v_ip = v_avg - out.v_avg_xh_ms * xs;
   const double v_ip_norm = v_ip.norm();
   out.skew_rad = std::atan2(v_ip_norm, out.v_avg_xh_ms);
-  const Vec3 skew_dir = v_ip_norm > 1e-12 ? Vec3(v_ip / v_ip_norm) : Vec3::Zero();
+  disc.skew_dir = v_ip_norm > 1e-12 ? Vec3(v_ip / v_ip_norm) : Vec3::Zero();
+  return disc;
+}
 
-  // Pass 2: the quasi-steady induction solve of every element.
+// Pass 2: the quasi-steady induction solve of every element, blade k at its own pitch.
+double RotorAero::solve_induction(const RotorKinematics& kin, const Vec3& skew_dir, RotorAeroOutput& out) const {
+  const int B = def_.n_blades;
+  const int N = static_cast<int>(def_.blade.nodes.size());
+  const Mat3& S = kin.shaft_orientation;
+  const Vec3 xs = S.col(0);
+  const auto& nodes = def_.blade.nodes;
   out.n_not_converged = 0;
   const bool warm = def_.bem.warm_start && out.holds_solution;
   double a_sum = 0.0;
@@ -217,76 +246,96 @@ void RotorAero::evaluate_impl(const RotorKinematics& kin, const WindField& wind,
     }
   }
   out.holds_solution = true;
+  return a_sum;
+}
 
-  // Pass 3 (unsteady models only): the induction and the lift from the states, integrated exactly
-  // from state->time_s to t_s with this evaluation's quasi-steady values (the state is only read).
-  const bool dbemt = def_.dynamic_inflow.on() && state != nullptr;
-  const bool dstall = def_.dynamic_stall.on() && state != nullptr;
-  if (dbemt || dstall) {
-    const bool init = state->initialised;
-    const double h = init ? std::max(0.0, t_s - state->time_s) : 0.0;
-    const DynamicInflowOptions& di = def_.dynamic_inflow;
-    const double tau1 = di.tau1_const_s > 0.0
-                            ? di.tau1_const_s
-                            : oye_tau1_s(a_sum / (B * N), r_tip_blade1, out.v_avg_xh_ms);
-    out.tau1_s = dbemt ? tau1 : 0.0;
-    for (int k = 0; k < B; ++k) {
-      const double pitch = kin.pitch_rad[static_cast<std::size_t>(k)];
-      for (int j = 0; j < N; ++j) {
-        const BladeNode& n = nodes[static_cast<std::size_t>(j)];
-        BladeNodeOutput& o = out.node(k, j);
-        const UnsteadyNodeState& prev = state->nodes[static_cast<std::size_t>(k * N + j)];
-        UnsteadyNodeState& now = o.unsteady;
-        now.w_qs_ms = {-o.a_qs * o.vx_ms, o.ap_qs * o.vy_ms};
-        double phi = o.phi_rad, w = o.vrel_ms;
-        if (dbemt) {
-          const double tau2 = oye_tau2_s(tau1, o.r_over_R);
-          for (int c = 0; c < 2; ++c) {
-            const std::size_t cc = static_cast<std::size_t>(c);
-            if (!init) {
-              now.w_int_ms[cc] = now.w_ms[cc] = now.w_qs_ms[cc];
-            } else {
-              const OyeLagValues v = oye_lag_step(prev.w_int_ms[cc], prev.w_ms[cc], prev.w_qs_ms[cc], now.w_qs_ms[cc],
-                                                  h, tau1, tau2, di.k);
-              now.w_int_ms[cc] = v.w_int;
-              now.w_ms[cc] = v.w;
-            }
-          }
-          const double vx = o.vx_ms + now.w_ms[0], vy = o.vy_ms + now.w_ms[1];
-          phi = std::atan2(vx, vy);
-          w = std::hypot(vx, vy);
-          o.a = std::abs(o.vx_ms) > 1e-9 ? -now.w_ms[0] / o.vx_ms : 0.0;
-          o.ap = std::abs(o.vy_ms) > 1e-9 ? now.w_ms[1] / o.vy_ms : 0.0;
-          o.phi_rad = phi;
-          o.vrel_ms = w;
-          o.alpha_rad = wrap_to_pi(phi - (n.twist_rad + pitch));
-          const AirfoilCoefficients co = def_.airfoils[static_cast<std::size_t>(n.airfoil)].at(o.alpha_rad);
-          o.cl = co.cl;
-          o.cd = co.cd;
-          o.cm = co.cm;
-        } else {
-          now.w_int_ms = now.w_ms = now.w_qs_ms;
-        }
-        if (dstall) {
-          const SeparationValues sv = separation_[static_cast<std::size_t>(n.airfoil)].at(o.alpha_rad);
-          now.f_st = sv.f_st;
-          if (!init) {
-            now.f = sv.f_st;
-          } else {
-            const double tau = def_.dynamic_stall.tau_factor * n.chord_m / std::max(w, 1e-3);
-            now.f = lag_step(prev.f, prev.f_st, sv.f_st, h, tau);
-          }
-          o.cl = SeparationPolar::dynamic_cl(o.cl, now.f, sv);
-        } else {
-          now.f_st = now.f = 0.0;
-        }
+// Pass 3 (unsteady models only): the induction and the lift from the states, integrated exactly
+// from state.time_s to t_s with this evaluation's quasi-steady values.
+void RotorAero::apply_unsteady(const RotorKinematics& kin, double t_s, const UnsteadyAeroState& state, bool dbemt,
+                               bool dstall, double tau1, RotorAeroOutput& out) const {
+  const int B = def_.n_blades;
+  const int N = static_cast<int>(def_.blade.nodes.size());
+  const auto& nodes = def_.blade.nodes;
+  const bool init = state.initialised;
+  const double h = init ? std::max(0.0, t_s - state.time_s) : 0.0;
+  for (int k = 0; k < B; ++k) {
+    const double pitch = kin.pitch_rad[static_cast<std::size_t>(k)];
+    for (int j = 0; j < N; ++j) {
+      const BladeNode& n = nodes[static_cast<std::size_t>(j)];
+      BladeNodeOutput& o = out.node(k, j);
+      const UnsteadyNodeState& prev = state.nodes[static_cast<std::size_t>(k * N + j)];
+      UnsteadyNodeState& now = o.unsteady;
+      now.w_qs_ms = {-o.a_qs * o.vx_ms, o.ap_qs * o.vy_ms};
+      if (dbemt) {
+        dynamic_inflow_node(n, pitch, prev, init, h, tau1, o);
+      } else {
+        now.w_int_ms = now.w_ms = now.w_qs_ms;
+      }
+      if (dstall) {
+        dynamic_stall_node(n, prev, init, h, o);
+      } else {
+        now.f_st = now.f = 0.0;
       }
     }
-  } else {
-    out.tau1_s = 0.0;
   }
+}
 
-  // Pass 4: loads per length and their integration over the span (trapezoidal).
+// Øye's dynamic inflow at one element: the induced velocities lagged from `prev`, then the inflow
+// angle, the relative speed and the polar's coefficients from them.
+void RotorAero::dynamic_inflow_node(const BladeNode& n, double pitch, const UnsteadyNodeState& prev, bool init,
+                                    double h, double tau1, BladeNodeOutput& o) const {
+  const DynamicInflowOptions& di = def_.dynamic_inflow;
+  UnsteadyNodeState& now = o.unsteady;
+  const double tau2 = oye_tau2_s(tau1, o.r_over_R);
+  for (int c = 0; c < 2; ++c) {
+    const std::size_t cc = static_cast<std::size_t>(c);
+    if (!init) {
+      now.w_int_ms[cc] = now.w_ms[cc] = now.w_qs_ms[cc];
+    } else {
+      const OyeLagValues v =
+          oye_lag_step(prev.w_int_ms[cc], prev.w_ms[cc], prev.w_qs_ms[cc], now.w_qs_ms[cc], h, tau1, tau2, di.k);
+      now.w_int_ms[cc] = v.w_int;
+      now.w_ms[cc] = v.w;
+    }
+  }
+  const double vx = o.vx_ms + now.w_ms[0], vy = o.vy_ms + now.w_ms[1];
+  const double phi = std::atan2(vx, vy);
+  const double w = std::hypot(vx, vy);
+  o.a = std::abs(o.vx_ms) > 1e-9 ? -now.w_ms[0] / o.vx_ms : 0.0;
+  o.ap = std::abs(o.vy_ms) > 1e-9 ? now.w_ms[1] / o.vy_ms : 0.0;
+  o.phi_rad = phi;
+  o.vrel_ms = w;
+  o.alpha_rad = wrap_to_pi(phi - (n.twist_rad + pitch));
+  const AirfoilCoefficients co = def_.airfoils[static_cast<std::size_t>(n.airfoil)].at(o.alpha_rad);
+  o.cl = co.cl;
+  o.cd = co.cd;
+  o.cm = co.cm;
+}
+
+// Øye's dynamic stall at one element: the separation function lagged from `prev` on the chord's
+// convection time at the element's relative speed, and the lift from it.
+void RotorAero::dynamic_stall_node(const BladeNode& n, const UnsteadyNodeState& prev, bool init, double h,
+                                   BladeNodeOutput& o) const {
+  UnsteadyNodeState& now = o.unsteady;
+  const SeparationValues sv = separation_[static_cast<std::size_t>(n.airfoil)].at(o.alpha_rad);
+  now.f_st = sv.f_st;
+  if (!init) {
+    now.f = sv.f_st;
+  } else {
+    const double tau = def_.dynamic_stall.tau_factor * n.chord_m / std::max(o.vrel_ms, 1e-3);
+    now.f = lag_step(prev.f, prev.f_st, sv.f_st, h, tau);
+  }
+  o.cl = SeparationPolar::dynamic_cl(o.cl, now.f, sv);
+}
+
+// Pass 4: loads per length and their integration over the span (trapezoidal): the hub wrench and
+// each blade's root moments.
+void RotorAero::integrate_loads(const RotorKinematics& kin, RotorAeroOutput& out) const {
+  const int B = def_.n_blades;
+  const int N = static_cast<int>(def_.blade.nodes.size());
+  const Mat3& S = kin.shaft_orientation;
+  const auto& nodes = def_.blade.nodes;
+  const double rho = def_.air_density_kgm3;
   Wrench total;
   for (int k = 0; k < B; ++k) {
     const double psi = kin.azimuth_rad + 2.0 * kPi * k / B;
@@ -318,6 +367,13 @@ void RotorAero::evaluate_impl(const RotorKinematics& kin, const WindField& wind,
     out.root_ip_moment_Nm[static_cast<std::size_t>(k)] = 0.0;
   }
   out.hub_wrench = total;
+}
+
+// The rotor's totals along the shaft and its coefficients on the disc-averaged wind.
+void RotorAero::rotor_coefficients(const RotorKinematics& kin, double r_tip_blade1, RotorAeroOutput& out) const {
+  const Vec3 xs = kin.shaft_orientation.col(0);
+  const double rho = def_.air_density_kgm3;
+  const Wrench& total = out.hub_wrench;
   out.thrust_N = total.force_N.dot(xs);
   out.torque_Nm = total.moment_Nm.dot(xs);
   out.power_W = out.torque_Nm * kin.rotor_speed_rads;

@@ -183,8 +183,28 @@ class RotorAero {
   double tip_radius_m() const { return def_.hub_radius_m + def_.blade.length_m(); }
 
  private:
+  /// The passes of one evaluation (rotor_aero.cpp), in order.
   void evaluate_impl(const RotorKinematics& kin, const WindField& wind, double t_s, const UnsteadyAeroState* state,
                      RotorAeroOutput& out) const;
+  struct DiscInflow {
+    double r_tip_blade1_m = 0.0;    ///< local radius of blade 1's tip [m]
+    Vec3 skew_dir = Vec3::Zero();   ///< unit in-plane direction of the disc-averaged wind (0 without skew)
+  };
+  /// Node positions and inflow without induction; the disc average (v_avg_xh_ms, skew_rad).
+  DiscInflow node_inflow(const RotorKinematics& kin, const WindField& wind, double t_s, RotorAeroOutput& out) const;
+  /// The quasi-steady induction of every element; returns the sum of the axial inductions.
+  double solve_induction(const RotorKinematics& kin, const Vec3& skew_dir, RotorAeroOutput& out) const;
+  /// Dynamic inflow and/or dynamic stall of every element from `state` to t_s.
+  void apply_unsteady(const RotorKinematics& kin, double t_s, const UnsteadyAeroState& state, bool dbemt, bool dstall,
+                      double tau1, RotorAeroOutput& out) const;
+  void dynamic_inflow_node(const BladeNode& n, double pitch, const UnsteadyNodeState& prev, bool init, double h,
+                           double tau1, BladeNodeOutput& o) const;
+  void dynamic_stall_node(const BladeNode& n, const UnsteadyNodeState& prev, bool init, double h,
+                          BladeNodeOutput& o) const;
+  /// Loads per length, the hub wrench and the blades' root moments.
+  void integrate_loads(const RotorKinematics& kin, RotorAeroOutput& out) const;
+  /// Thrust, torque, power and the rotor coefficients from the hub wrench.
+  void rotor_coefficients(const RotorKinematics& kin, double r_tip_blade1, RotorAeroOutput& out) const;
 
   RotorDefinition def_;
   std::vector<double> weight_m_;  ///< trapezoidal weights per node [m]
