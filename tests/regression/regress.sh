@@ -23,8 +23,14 @@ if [[ ! -x $refbuild/bin/fowtsim ]]; then
 fi
 [[ -f $build/CMakeCache.txt ]] || cmake -S . -B "$build" $gen -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j"$jobs" --target fowtsim discon_baseline_test
+# Both sets load the test DISCON library, each its own commit's build of it, from one path: the
+# library's path is a --set value of the case, so it is in the case hash of every output's title.
+lib="$work/discon/libdiscon_baseline_test.so"
+mkdir -p "$work/discon"
+cp --remove-destination "$refbuild/lib/libdiscon_baseline_test.so" "$lib"
 echo "reference $sha:"
-tests/regression/run_cases.sh "$refbuild/bin/fowtsim" "$work/out-$sha" "$refbuild/lib/libdiscon_baseline_test.so"
+tests/regression/run_cases.sh "$refbuild/bin/fowtsim" "$work/out-$sha" "$lib"
+cp --remove-destination "$root/$build/lib/libdiscon_baseline_test.so" "$lib"
 echo "working tree:"
-tests/regression/run_cases.sh "$build/bin/fowtsim" "$work/out-tree" "$root/$build/lib/libdiscon_baseline_test.so"
+tests/regression/run_cases.sh "$build/bin/fowtsim" "$work/out-tree" "$lib"
 python3 tests/regression/compare.py "$work/out-$sha" "$work/out-tree"
