@@ -11,7 +11,7 @@ control::ControllerInput ControlLoop::measure(double t, double omega, double win
   in.time_s = t;
   in.rotor_speed_rads = omega;
   in.gen_speed_rads = d.gearbox_ratio * omega;
-  in.blade_pitch_rad.fill(rotor_.pitch_rad());
+  in.blade_pitch_rad = rotor_.pitch_rad();  // the blades are at the held demands (ideal actuator)
   in.gen_torque_Nm = rotor_.gen_torque_Nm();
   in.shaft_power_W = rotor_.gen_torque_Nm() * in.gen_speed_rads;
   in.elec_power_W = d.generator_efficiency * in.shaft_power_W;
@@ -21,7 +21,7 @@ control::ControllerInput ControlLoop::measure(double t, double omega, double win
 }
 
 void ControlLoop::hold(const control::ControllerOutput& out) {
-  rotor_.set_demands(out.generator_on ? out.gen_torque_Nm : 0.0, out.pitch_demand_rad[0], out.brake_on);
+  rotor_.set_demands(out.generator_on ? out.gen_torque_Nm : 0.0, out.pitch_demand_rad, out.brake_on);
 }
 
 void ControlLoop::start(double t, double omega, double wind) {

@@ -1,9 +1,10 @@
 #pragma once
 /// \file The sampled controller in the time loop: measurements from the rotor's state after each
 /// accepted step, an update at the controller's sample interval (or every step when that is
-/// shorter), the demands held on the rotor until the next sample (zero-order hold). An ideal pitch
-/// actuator: the blades follow the demand (the baseline controller limits its rate), as OpenFAST
-/// with ElastoDyn's PitchDOF off.
+/// shorter), the demands held on the rotor until the next sample (zero-order hold): the generator
+/// torque and each blade's own pitch (individual pitch control when the controller's three differ).
+/// An ideal pitch actuator: every blade follows its demand (the baseline controller limits its
+/// rate), as OpenFAST with ElastoDyn's PitchDOF off, and the controller measures the three pitches.
 #include <memory>
 #include <optional>
 #include <string>

@@ -30,8 +30,9 @@ void add_rotor_channels(const FloatingPlatform& sys, std::vector<Channel>& c) {
     const double a = std::fmod(s.azimuth_rad, 2.0 * kPi);
     return kRadToDeg * (a < 0.0 ? a + 2.0 * kPi : a);
   });
-  for (int k = 1; k <= 3; ++k)
-    add(c, r, "BldPitch" + std::to_string(k), "deg", [](const RotorCoupling&, const RotorSnapshot& s) { return kRadToDeg * s.pitch_rad; });
+  for (int k = 0; k < 3; ++k)
+    add(c, r, "BldPitch" + std::to_string(k + 1), "deg",
+        [k](const RotorCoupling&, const RotorSnapshot& s) { return kRadToDeg * s.pitch_rad[static_cast<std::size_t>(k)]; });
   add(c, r, "GenTq", "kN-m", [](const RotorCoupling&, const RotorSnapshot& s) { return 1e-3 * s.gen_torque_Nm; });
   add(c, r, "GenPwr", "kW", [](const RotorCoupling& rc, const RotorSnapshot& s) {
     const auto& d = rc.drivetrain();

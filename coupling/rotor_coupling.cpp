@@ -1,6 +1,7 @@
 #include "coupling/rotor_coupling.hpp"
 
 #include "aero/tower_drag.hpp"
+#include "core/error.hpp"
 #include "core/rotation.hpp"
 
 #include <cmath>
@@ -10,6 +11,9 @@ namespace fowt::coupling {
 RotorCoupling::RotorCoupling(std::shared_ptr<const aero::RotorAero> rotor, DrivetrainDefinition drive,
                              std::shared_ptr<const aero::WindField> wind)
     : rotor_(std::move(rotor)), drive_(drive), wind_(std::move(wind)) {
+  if (rotor_->definition().n_blades > static_cast<int>(BladePitch{}.size()))
+    throw InputError("rotor.n_blades: " + std::to_string(rotor_->definition().n_blades) +
+                     "; the coupling carries a pitch for at most 3 blades (the controller interface's)");
   shaft_in_top_ = aero::shaft_orientation(0.0, drive_.shaft_tilt_up_rad);
   unsteady_ = rotor_->make_state();
 }
@@ -17,7 +21,7 @@ RotorCoupling::RotorCoupling(std::shared_ptr<const aero::RotorAero> rotor, Drive
 aero::RotorKinematics RotorCoupling::kinematics(const RigidMotion& body, const TowerCoupling& tower,
                                                 const Eigen::Ref<const VecX>& eta,
                                                 const Eigen::Ref<const VecX>& eta_dot, double azimuth,
-                                                double rotor_speed, double pitch) const {
+                                                double rotor_speed, const BladePitch& pitch) const {
   const structure::FlexibleTower& tw = tower.tower();
   const int top = tw.top_node();
   const Mat3& R = body.orientation;
@@ -35,7 +39,9 @@ aero::RotorKinematics RotorCoupling::kinematics(const RigidMotion& body, const T
   k.hub_omega_rads = w_top;
   k.azimuth_rad = azimuth;
   k.rotor_speed_rads = rotor_speed;
-  k.set_collective_pitch(pitch);
+  k.set_collective_pitch(pitch[0]);  // every entry set; the rotor's blades then each their own
+  for (int b = 0; b < rotor_->definition().n_blades; ++b)
+    k.pitch_rad[static_cast<std::size_t>(b)] = pitch[static_cast<std::size_t>(b)];
   // The tower's axis now: from its base to the deflected top (for the tower influence on the inflow).
   const Vec3 r_base = R * tw.base_m();
   k.tower.base_m = body.position_m + r_base;

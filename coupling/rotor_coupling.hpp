@@ -15,10 +15,13 @@
 ///   F[psi] = Q_aero - N Q_gen  (+ brake).
 /// The aerodynamic hub wrench is applied at the apex: to the platform about its reference point and
 /// to the tower modes as a generalised force at the top node. The controller's demands (generator
-/// torque, pitch) are held between controller samples (set_demands). The rotor's unsteady
+/// torque, the three blades' pitch) are held between controller samples (set_demands); blade k of
+/// the BEM takes pitch k (individual pitch control; a collective demand sets the three equal, and
+/// the BEM's arithmetic per blade is the same either way). The rotor's unsteady
 /// aerodynamic states (if on) are read at every evaluation and committed once per accepted step
 /// (accept). The tower's current axis (base and deflected top, with their velocities) goes to the
 /// rotor with the kinematics, for its tower-influence option.
+#include <array>
 #include <memory>
 
 #include "aero/rotor_aero.hpp"
@@ -27,6 +30,10 @@
 #include "coupling/tower_coupling.hpp"
 
 namespace fowt::coupling {
+
+/// A pitch angle per blade, + to feather [rad]: the controller interface's three
+/// (control::ControllerOutput::pitch_demand_rad); a rotor has at most three blades here.
+using BladePitch = std::array<double, 3>;
 
 /// The drivetrain and where the rotor sits on the tower top.
 struct DrivetrainDefinition {
@@ -52,7 +59,7 @@ struct RotorSnapshot {
   double azimuth_rad = 0.0;
   double rotor_speed_rads = 0.0;
   double gen_torque_Nm = 0.0;     ///< HSS, held demand
-  double pitch_rad = 0.0;         ///< collective, held demand (blade 1)
+  BladePitch pitch_rad{};         ///< per blade, the held demand (the blades follow it: ideal actuator)
   double hub_wind_ms = 0.0;       ///< undisturbed wind speed at the apex
   Vec3 hub_wind_vector_ms = Vec3::Zero();  ///< undisturbed wind at the apex, global
   aero::RotorKinematics kin;
@@ -78,10 +85,16 @@ class RotorCoupling {
     return drive_.rotor_inertia_kgm2 + drive_.gearbox_ratio * drive_.generator_inertia_kgm2;
   }
 
-  /// Rotor kinematics from the platform motion and the tower's deflection state.
+  /// Rotor kinematics from the platform motion and the tower's deflection state, blade k at pitch[k].
   aero::RotorKinematics kinematics(const RigidMotion& body, const TowerCoupling& tower, const Eigen::Ref<const VecX>& eta,
                                    const Eigen::Ref<const VecX>& eta_dot, double azimuth, double rotor_speed,
-                                   double pitch) const;
+                                   const BladePitch& pitch) const;
+  /// The same with every blade at one (collective) pitch.
+  aero::RotorKinematics kinematics(const RigidMotion& body, const TowerCoupling& tower, const Eigen::Ref<const VecX>& eta,
+                                   const Eigen::Ref<const VecX>& eta_dot, double azimuth, double rotor_speed,
+                                   double pitch) const {
+    return kinematics(body, tower, eta, eta_dot, azimuth, rotor_speed, BladePitch{pitch, pitch, pitch});
+  }
 
   /// Adds the mass terms of the drivetrain DOF (index `i_psi`) with the platform (rows 0..5) and the
   /// tower modes (from `i_eta`).
@@ -100,11 +113,15 @@ class RotorCoupling {
   }
   const aero::UnsteadyAeroState& unsteady_state() const { return unsteady_; }
 
-  /// The controller's held demands.
-  void set_demands(double gen_torque_Nm, double pitch_rad, bool brake_on = false) {
+  /// The controller's held demands, a pitch per blade (entries past the rotor's blades are not read).
+  void set_demands(double gen_torque_Nm, const BladePitch& pitch_rad, bool brake_on = false) {
     gen_torque_Nm_ = gen_torque_Nm;
     pitch_rad_ = pitch_rad;
     brake_on_ = brake_on;
+  }
+  /// The same with one collective pitch (the steady, parked and initial operating points).
+  void set_demands(double gen_torque_Nm, double pitch_rad, bool brake_on = false) {
+    set_demands(gen_torque_Nm, BladePitch{pitch_rad, pitch_rad, pitch_rad}, brake_on);
   }
   bool brake_on() const { return brake_on_; }
   /// Brake torque on the low-speed shaft at rotor speed `omega` [N m] (0 when released).
@@ -112,7 +129,8 @@ class RotorCoupling {
   /// -d(brake torque)/d(omega) [N m s/rad], for the Newton Jacobian (the brake is stiff).
   double brake_damping(double omega) const;
   double gen_torque_Nm() const { return gen_torque_Nm_; }
-  double pitch_rad() const { return pitch_rad_; }
+  /// The held pitch of each blade [rad] (what the blades are at: ideal actuator).
+  const BladePitch& pitch_rad() const { return pitch_rad_; }
 
  private:
   /// The wind's drag on the nacelle on the platform rows and the tower modes (top node).
@@ -127,7 +145,7 @@ class RotorCoupling {
   std::shared_ptr<const aero::WindField> wind_;
   Mat3 shaft_in_top_ = Mat3::Identity();  // shaft axes in tower-top axes (tilt)
   double gen_torque_Nm_ = 0.0;
-  double pitch_rad_ = 0.0;
+  BladePitch pitch_rad_{};
   bool brake_on_ = false;
   aero::UnsteadyAeroState unsteady_;  // read by add_forces (trial states), committed by accept()
 };

@@ -2,6 +2,7 @@
 // second-order lag), and the rate and position limits.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -97,4 +98,35 @@ TEST(PitchActuator, DerivativeIsTheLinearModel) {
   EXPECT_DOUBLE_EQ(d.pitch_rad[0], 0.01);
   EXPECT_DOUBLE_EQ(d.rate_rads[0], 16.0 * 0.1 - 2.0 * 0.5 * 4.0 * 0.01);
   EXPECT_DOUBLE_EQ(d.rate_rads[2], 16.0 * -0.1 - 2.0 * 0.5 * 4.0 * -0.02);
+}
+
+// One actuator per blade: three different commands (a cyclic pitch, one blade into its rate
+// limit) move each blade as that command alone would move all three (the same bits), for every
+// model.
+TEST(PitchActuator, EachBladeFollowsItsOwnCommand) {
+  for (auto model : {PitchActuatorParams::Model::ideal, PitchActuatorParams::Model::first_order,
+                     PitchActuatorParams::Model::second_order}) {
+    PitchActuatorParams p;
+    p.model = model;
+    p.natural_freq_rads = 20.0;
+    p.min_pitch_rad = -0.2;
+    PitchActuator all(p);
+    all.reset({0.05, 0.05, 0.05});
+    PitchActuator one[3] = {PitchActuator(p), PitchActuator(p), PitchActuator(p)};
+    for (auto& a : one) a.reset({0.05, 0.05, 0.05});
+    for (int k = 0; k < 400; ++k) {
+      const double t = 0.0125 * k;
+      const std::array<double, 3> cmd = {0.05 + 0.035 * std::sin(1.3 * t), 0.05 + 0.035 * std::sin(1.3 * t + 2.0944),
+                                         t < 1.0 ? 0.05 : 0.9};  // blade 3: a step the rate limit spreads
+      all.advance(0.0125, cmd);
+      for (std::size_t b = 0; b < 3; ++b) {
+        one[b].advance(0.0125, {cmd[b], cmd[b], cmd[b]});
+        ASSERT_EQ(all.state().pitch_rad[b], one[b].state().pitch_rad[0]) << "blade " << b + 1 << " t " << t;
+        ASSERT_EQ(all.state().rate_rads[b], one[b].state().rate_rads[0]) << "blade " << b + 1 << " t " << t;
+      }
+    }
+    EXPECT_NE(all.state().pitch_rad[0], all.state().pitch_rad[1]);
+    EXPECT_LT(all.state().pitch_rad[2], 0.9);  // still rate-limited on its way
+    EXPECT_GT(all.state().pitch_rad[2], 0.3);
+  }
 }
