@@ -106,15 +106,15 @@ void DisconController::call(int status, const ControllerInput& in) {
   rec(swap::kTorqueTableStart) = 0.0f;
   rec(swap::kTorqueTablePoints) = 0.0f;
   rec(swap::kHubWindSpeed) = f(in.hub_wind_speed_ms);
-  rec(swap::kPitchControlType) = p_.individual_pitch ? 1.0f : 0.0f;
   rec(swap::kYawControlType) = 0.0f;
   for (int k = 0; k < 3; ++k) rec(swap::kBlade1RootOop + k) = f(in.blade_root_oop_Nm[static_cast<std::size_t>(k)]);
   rec(swap::kBlade2Pitch) = f(in.blade_pitch_rad[1]);
   rec(swap::kBlade3Pitch) = f(in.blade_pitch_rad[2]);
   if (status == 0) {
+    rec(swap::kPitchControlType) = p_.individual_pitch ? 1.0f : 0.0f;
     rec(swap::kGeneratorContactor) = 1.0f;  // generator on at the start
     rec(swap::kShaftBrake) = 0.0f;
-  }  // later calls send back what the library returned (35, 36)
+  }  // later calls send back what the library returned (28, 35, 36)
   rec(swap::kNacelleYaw) = f(in.nacelle_yaw_rad);
   rec(swap::kMessageLength) = f(static_cast<double>(msg_.size()));
   rec(swap::kInFileLength) = f(static_cast<double>(in_file_.size()));
@@ -149,13 +149,19 @@ void DisconController::call(int status, const ControllerInput& in) {
 
   const float contactor = rec(swap::kGeneratorContactor);
   const float brake = rec(swap::kShaftBrake);
+  const float pitch_mode = rec(swap::kPitchControlType);
   if (rec(swap::kPitchOverride) != 0.0f) fail("record 55 (pitch override) is not 0; only 0 is supported");
   if (rec(swap::kTorqueOverride) != 0.0f) fail("record 56 (torque override) is not 0; only 0 is supported");
   if (brake != 0.0f && brake != 1.0f) fail("record 36 (shaft brake) = " + std::to_string(brake) + "; expected 0 or 1");
+  if (pitch_mode != 0.0f && pitch_mode != 1.0f)
+    fail("record 28 (pitch control) = " + std::to_string(pitch_mode) + "; expected 0 (collective) or 1 (individual)");
 
+  // Individual pitch (record 28 = 1): blade k's demand in record 42 + k (blades past num_blades
+  // take blade 1's); collective: record 45 for every blade.
   ControllerOutput o;
+  const bool individual = pitch_mode == 1.0f;
   for (int k = 0; k < 3; ++k) {
-    const int r = p_.individual_pitch ? swap::kBlade1PitchDemand + k : swap::kCollectivePitchDemand;
+    const int r = !individual ? swap::kCollectivePitchDemand : swap::kBlade1PitchDemand + (k < p_.num_blades ? k : 0);
     o.pitch_demand_rad[static_cast<std::size_t>(k)] = rec(r);
   }
   o.generator_on = contactor != 0.0f;

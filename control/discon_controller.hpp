@@ -6,9 +6,13 @@
 ///                          const char* avcOUTNAME, char* avcMSG);
 ///
 /// Every call fills the swap array with the measurements (records in control/discon_swap.hpp and
-/// control/README.md), calls the procedure, and reads back the demanded collective (record 45) or
-/// individual (42-44) pitch, the generator torque (47), the generator contactor (35) and the shaft
-/// brake (36). Status (record 1) is 0 on the call made by `reset`, 1 on `update`, -1 on `finish`
+/// control/README.md; the three blades' measured pitch in 4, 33, 34), calls the procedure, and reads
+/// back the demanded pitch, the generator torque (47), the generator contactor (35) and the shaft
+/// brake (36). The pitch-control flag, record 28, says which pitch records hold the demand:
+/// 0 = collective (record 45, every blade), 1 = individual (42, 43, 44: blades 1, 2, 3). It is sent
+/// as DisconParams::individual_pitch on the first call (ServoDyn's Ptch_Cntrl; ROSCO refuses IPC
+/// when it is 0), and on later calls as the library left it, like 35 and 36: a library that sets it
+/// to 1 itself commands its blades individually from then on. Any other value is an error. Status (record 1) is 0 on the call made by `reset`, 1 on `update`, -1 on `finish`
 /// (also made by the destructor when `finish` was not called). aviFAIL < 0 is an error carrying
 /// the library's message: InputError on the first call (nothing simulated yet), NumericalError
 /// later; aviFAIL > 0 keeps the message as a warning (`last_message`).
@@ -30,7 +34,7 @@ struct DisconParams {
   std::string in_file = "DISCON.IN";   ///< passed as accINFILE [DLL_InFile]
   std::string out_name = "fowtsim";    ///< passed as avcOUTNAME (root name for the library's files)
   double comm_interval_s = 0.0125;     ///< record 3, and the call interval [DLL_DT] [s]
-  bool individual_pitch = false;       ///< record 28: read 42-44 instead of 45 [Ptch_Cntrl]
+  bool individual_pitch = false;       ///< record 28 on the first call: 1 = read 42-44 instead of 45 [Ptch_Cntrl]
   int num_blades = 3;                  ///< record 61 (1..3)
   double pitch_setpoint_rad = 0.0;     ///< record 5  [Ptch_SetPnt]
   double min_pitch_rad = 0.0;          ///< record 6  [Ptch_Min]

@@ -33,7 +33,7 @@ inline constexpr int kYawError = 24;              ///< in: measured yaw error [r
 inline constexpr int kTorqueTableStart = 25;      ///< in: start of the torque-speed look-up table
 inline constexpr int kTorqueTablePoints = 26;     ///< in: number of look-up table points
 inline constexpr int kHubWindSpeed = 27;          ///< in: hub wind speed [m/s]
-inline constexpr int kPitchControlType = 28;      ///< in: 0 = collective, 1 = individual
+inline constexpr int kPitchControlType = 28;      ///< in/out: 0 = collective (45), 1 = individual (42-44)
 inline constexpr int kYawControlType = 29;        ///< in: 0 = yaw rate, 1 = yaw torque
 inline constexpr int kBlade1RootOop = 30;         ///< in: blade 1 root out-of-plane moment [N m] (31, 32: blades 2, 3)
 inline constexpr int kBlade2Pitch = 33;           ///< in: blade 2 pitch [rad]

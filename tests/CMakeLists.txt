@@ -51,10 +51,18 @@ if(TARGET tests_control)
   add_dependencies(tests_control discon_baseline_test)
   target_link_libraries(tests_control PRIVATE ${CMAKE_DL_LIBS})
 endif()
-# apps: the same library drives a coupled run through the CLI.
+# control: a second one commanding individual pitch (the baseline law plus a fixed cyclic pitch,
+# record 28 = 1).
+add_library(discon_cyclic_test SHARED ${CMAKE_CURRENT_SOURCE_DIR}/control/discon_lib/discon_cyclic.cpp)
+if(TARGET tests_control)
+  target_compile_definitions(tests_control PRIVATE FOWT_TEST_DISCON_CYCLIC="$<TARGET_FILE:discon_cyclic_test>")
+  add_dependencies(tests_control discon_cyclic_test)
+endif()
+# apps: the same libraries drive coupled runs through the CLI.
 if(TARGET tests_apps)
-  target_compile_definitions(tests_apps PRIVATE FOWT_TEST_DISCON="$<TARGET_FILE:discon_baseline_test>")
-  add_dependencies(tests_apps discon_baseline_test)
+  target_compile_definitions(tests_apps PRIVATE FOWT_TEST_DISCON="$<TARGET_FILE:discon_baseline_test>"
+    FOWT_TEST_DISCON_CYCLIC="$<TARGET_FILE:discon_cyclic_test>")
+  add_dependencies(tests_apps discon_baseline_test discon_cyclic_test)
 endif()
 # apps: the sweep's HDF5 summary is read back with the HDF5 C API (when fowtsim is built with it).
 if(TARGET tests_apps AND FOWT_HAVE_HDF5)

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "io/openfast_out.hpp"
 #include "support/out_stats.hpp"
 
@@ -356,5 +358,104 @@ TEST(TurbineCases, NacelleDragAddsItsClosedFormForce) {
   const double ref = 0.5 * 1.225 * 10.0 * 50.0 * 50.0 / 1e3;
   std::printf("nacelle drag at 50 m/s: %.2f kN (closed form %.2f kN)\n", fx[1] - fx[0], ref);
   EXPECT_NEAR(fx[1] - fx[0], ref, 0.01 * ref);
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// The 1P part of channel c against the rotor azimuth over Time >= t0: least squares of
+// y = mean + c cos(Azimuth) + s sin(Azimuth), as amplitude and phase: y ~ mean + amp sin(Azimuth + phase).
+struct OneP {
+  double mean = 0.0, c = 0.0, s = 0.0;
+  double amp() const { return std::hypot(c, s); }
+  double phase_deg() const { return std::atan2(c, s) * 180.0 / M_PI; }
+  OneP operator-(const OneP& o) const { return {mean - o.mean, c - o.c, s - o.s}; }
+};
+
+OneP one_p(const fowt::io::OutTable& t, const std::string& c, double t0) {
+  const auto& time = col(t, "Time");
+  const auto& az = col(t, "Azimuth");
+  const auto& y = col(t, c);
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    if (time[k] < t0) continue;
+    const double a = az[k] * M_PI / 180.0;
+    const Eigen::Vector3d x(1.0, std::cos(a), std::sin(a));
+    A += x * x.transpose();
+    b += x * y[k];
+  }
+  const Eigen::Vector3d p = A.ldlt().solve(b);
+  return {p(0), p(1), p(2)};
+}
+
+// Phase difference wrapped to (-180, 180] deg.
+double wrap_deg(double d) { return std::remainder(d, 360.0); }
+
+}  // namespace
+
+// Individual pitch control end to end (issue #20 item 5): a DISCON library commanding a cyclic
+// pitch (tests/control/discon_lib/discon_cyclic.cpp: the baseline law's collective plus
+// 2 deg sin(psi + 120 deg (k - 1)) on blade k, record 28 = 1) drives the turbine at 11.4 m/s, and
+// against the same run under the collective baseline library:
+//  - BldPitch1..3 carry the commanded cyclic pitch: amplitude 2 deg, phases 0, +120, -120 deg
+//    against the azimuth of blade 1 (each blade at its own azimuth psi_k = psi + 120 deg (k - 1));
+//  - each blade's out-of-plane root moment RootMyc<k> changes by a 1P moment in anti-phase with its
+//    own pitch: feathering lowers a section's angle of attack, so its lift and its out-of-plane
+//    load (quasi-steady BEM, attached flow near rated), dM_k = -G A sin(psi_k) with G > 0, the same
+//    G for the three blades;
+//  - the three blades' cyclic loads add up to a steady yaw moment. Blade k's out-of-plane moment
+//    M_k about the apex lies along -e_t, e_t = x_s x e_r = -cos(psi_k) y_s - sin(psi_k) z_s, so it
+//    puts M_k sin(psi_k) on z_s; summed, -G A sum sin^2(psi_k) = -3/2 G A, constant: the blades
+//    passing the right-hand side looking downwind (psi = 90 deg, -y), feathered, push less than
+//    those on the left. The yaw-bearing moment YawBrMzp (the rotor's moment on the tower top about
+//    the vertical; z_s is 5 deg off it, cos 5 deg = 0.996) moves by that, with G from the root
+//    moments: the apex moment is some 3 % more than the root's (the root is 1.5 m out: r_hub x
+//    force; tests/aero/individual_pitch_test.cpp), and the hub's in-plane forces act on the
+//    overhang, so within 8 %.
+TEST(TurbineCases, DisconIndividualPitchGivesCyclicBladeLoads) {
+  const fs::path dir = fs::temp_directory_path() / ("fowt_ipc_" + std::to_string(::getpid()));
+  const std::string base = std::string(FOWT_CLI) + " run " + FOWT_SOURCE_DIR + "/cases/nrel5mw_fixed/steady_11p4mps.yaml" +
+                           " --quiet --set simulation.t_end=60 --set 'rotor.initial={rotor_speed_rpm: 12.1, pitch_deg: 0.0}'" +
+                           " --set 'outputs.channels=[Time, Azimuth, RotSpeed, GenPwr, BldPitch1, BldPitch2, BldPitch3," +
+                           " RootMyc1, RootMyc2, RootMyc3, YawBrMzp]'";
+  fowt::io::OutTable t[2];
+  const char* libs[2] = {FOWT_TEST_DISCON, FOWT_TEST_DISCON_CYCLIC};
+  for (int i = 0; i < 2; ++i) {
+    const std::string cmd = base + " -o " + (dir / std::to_string(i)).string() +
+                            " --set 'rotor.controller={type: discon, library: " + libs[i] + "}'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    t[i] = fowt::io::read_openfast_out((dir / std::to_string(i) / "steady_11p4mps.out").string());
+  }
+  const double t0 = 20.0, A_deg = 2.0;
+  // Still at rated: the cyclic pitch costs a little power (the collective part goes to fine pitch,
+  // 12.04 rpm, 4.98 MW).
+  EXPECT_NEAR(mean_after(t[1], "RotSpeed", t0), 12.1, 0.01 * 12.1);
+  EXPECT_NEAR(mean_after(t[1], "GenPwr", t0), 5000.0, 0.02 * 5000.0);
+  double G[3], yaw_from_roots = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const std::string b = std::to_string(k + 1);
+    const double phase_k = 120.0 * k;
+    const OneP coll = one_p(t[0], "BldPitch" + b, t0), ipc = one_p(t[1], "BldPitch" + b, t0);
+    std::printf("blade %d: collective run pitch %.3f deg (1P %.4f deg); cyclic run %.3f + %.4f sin(psi %+.2f deg)\n",
+                k + 1, coll.mean, coll.amp(), ipc.mean, ipc.amp(), ipc.phase_deg());
+    EXPECT_LT(coll.amp(), 0.01);  // the baseline library's pitch: collective, no 1P
+    EXPECT_NEAR(ipc.amp(), A_deg, 0.005 * A_deg);
+    EXPECT_NEAR(wrap_deg(ipc.phase_deg() - phase_k), 0.0, 0.5);
+    EXPECT_NEAR(ipc.mean, one_p(t[1], "BldPitch1", t0).mean, 1e-3);  // one collective part for the three
+    const OneP dm = one_p(t[1], "RootMyc" + b, t0) - one_p(t[0], "RootMyc" + b, t0);
+    std::printf("         RootMyc%d: 1P change %.1f kN m at phase %+.2f deg (pitch's %+.0f deg)\n", k + 1, dm.amp(),
+                dm.phase_deg(), phase_k);
+    EXPECT_NEAR(wrap_deg(dm.phase_deg() - (phase_k + 180.0)), 0.0, 3.0);  // anti-phase with the pitch
+    G[k] = dm.amp() / A_deg;
+    yaw_from_roots += -0.5 * dm.amp();  // -3/2 G A, one third per blade
+  }
+  EXPECT_GT(G[0], 100.0);  // [kN m/deg]: a real load change, not noise (the 1P residual is ~50 kN m)
+  EXPECT_NEAR(G[1], G[0], 0.02 * G[0]);
+  EXPECT_NEAR(G[2], G[0], 0.02 * G[0]);
+  const double d_yaw = mean_after(t[1], "YawBrMzp", t0) - mean_after(t[0], "YawBrMzp", t0);
+  std::printf("yaw-bearing moment change %.1f kN m; -3/2 G A from the root moments %.1f kN m\n", d_yaw, yaw_from_roots);
+  EXPECT_LT(d_yaw, 0.0);
+  EXPECT_NEAR(d_yaw, 1.03 * std::cos(5.0 * M_PI / 180.0) * yaw_from_roots, 0.08 * std::abs(yaw_from_roots));
   fs::remove_all(dir);
 }

@@ -17,6 +17,7 @@
 #include "control/discon_controller.hpp"
 #include "control/discon_swap.hpp"
 #include "core/error.hpp"
+#include "core/types.hpp"
 
 using namespace fowt;
 using namespace fowt::control;
@@ -195,4 +196,47 @@ TEST(DisconController, StatesCannotBeSaved) {
   DisconController c(test_params());
   c.reset(scripted(0.0));
   EXPECT_THROW(c.save_state(), Error);
+}
+
+// Record 28, pitch control: sent as `individual_pitch` on the first call (0 here), then as the
+// library left it. The cyclic test library (tests/control/discon_lib/discon_cyclic.cpp) sets it to
+// 1 and puts blade k's demand, collective + 2 deg sin(azimuth + 120 deg (k - 1)), in record 42 + k - 1:
+// the controller reads the three, each its own; the baseline library leaves 28 at 0 and its
+// collective (record 45) goes to every blade.
+TEST(DisconController, PitchControlRecordSelectsIndividualDemands) {
+  DisconParams p = test_params();
+  p.library_path = FOWT_TEST_DISCON_CYCLIC;
+  DisconController c(p);
+  ControllerInput in = scripted(0.0);
+  in.blade_pitch_rad = {0.05, 0.05, 0.05};
+  c.reset(in);
+  EXPECT_EQ(c.swap()[swap::kPitchControlType - 1], 1.0f);
+  const double A = 2.0 * kDegToRad;
+  for (int k = 1; k <= 40; ++k) {
+    in = scripted(0.0125 * k);
+    in.azimuth_rad = 0.16 * k;
+    in.blade_pitch_rad = c.output().pitch_demand_rad;  // the blades at their demands
+    const ControllerOutput o = c.update(in);
+    ASSERT_EQ(c.swap()[swap::kPitchControlType - 1], 1.0f) << "sent back as the library returned it";
+    const double theta_c = c.swap()[swap::kCollectivePitchDemand - 1];
+    for (int b = 0; b < 3; ++b) {
+      EXPECT_NEAR(o.pitch_demand_rad[static_cast<std::size_t>(b)],
+                  theta_c + A * std::sin(in.azimuth_rad + 2.0 * kPi * b / 3.0), 1e-6)
+          << "blade " << b + 1 << " at call " << k;
+    }
+  }
+  c.finish(in);
+
+  DisconController collective(test_params());
+  ControllerInput uneven = scripted(0.0);
+  collective.reset(uneven);
+  for (int k = 1; k <= 10; ++k) {
+    uneven = scripted(0.0125 * k);
+    const ControllerOutput o = collective.update(uneven);
+    EXPECT_EQ(collective.swap()[swap::kPitchControlType - 1], 0.0f);
+    // With record 28 = 0 only record 45 is read (the library also fills 42-44).
+    EXPECT_EQ(o.pitch_demand_rad[0], double(collective.swap()[swap::kCollectivePitchDemand - 1]));
+    EXPECT_EQ(o.pitch_demand_rad[1], o.pitch_demand_rad[0]);
+    EXPECT_EQ(o.pitch_demand_rad[2], o.pitch_demand_rad[0]);
+  }
 }
