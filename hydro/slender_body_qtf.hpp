@@ -111,7 +111,7 @@ class SlenderBodyDrift {
   /// travelling towards `heading_rad`, elevation Re{e^{i w t}} at the global origin. `rao`: the
   /// body's first-order motion of the reference point per unit wave amplitude (surge, sway, heave
   /// [m/m], rotation vector [rad/m], global axes, phase relative to that elevation, as
-  /// coupling::FrequencyResponse::response); null = a fixed body.
+  /// analysis::FrequencyResponse::response); null = a fixed body.
   SlenderTermLoads mean_load_terms(double omega_rads, double heading_rad, const Vec6c* rao = nullptr) const;
 
   /// Sum of the selected terms.
