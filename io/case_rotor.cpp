@@ -147,12 +147,14 @@ control::ControllerDefinition read_controller(const Node& c, int n_blades) {
     return p;
   }
   if (type == "discon") {
-    c.allow_only({"type", "library", "procedure", "in_file", "interval"});
+    c.allow_only({"type", "library", "procedure", "in_file", "interval", "individual_pitch"});
     control::DisconParams p;
     p.library_path = c.relative_to_file(c.text("library"));
     p.procedure = c.text("procedure", p.procedure);
     p.in_file = c.text("in_file", p.in_file);
     p.comm_interval_s = c.positive("interval", p.comm_interval_s);
+    // Record 28 on the first call (ServoDyn Ptch_Cntrl): ROSCO's individual pitch control needs 1.
+    p.individual_pitch = c.boolean("individual_pitch", p.individual_pitch);
     p.num_blades = n_blades;
     // Load it now: a missing library or entry point is an input error of this key, before any run.
     try {

@@ -16,6 +16,7 @@
 
 #include <Eigen/Dense>
 
+#include "io/case_file.hpp"
 #include "io/openfast_out.hpp"
 #include "support/out_stats.hpp"
 
@@ -458,4 +459,16 @@ TEST(TurbineCases, DisconIndividualPitchGivesCyclicBladeLoads) {
   EXPECT_LT(d_yaw, 0.0);
   EXPECT_NEAR(d_yaw, 1.03 * std::cos(5.0 * M_PI / 180.0) * yaw_from_roots, 0.08 * std::abs(yaw_from_roots));
   fs::remove_all(dir);
+}
+
+// ROSCO's individual pitch control needs avrSWAP record 28 = 1 from the first call: the case says
+// so with `individual_pitch` (default false: record 45 for every blade, as ServoDyn's Ptch_Cntrl 0).
+TEST(TurbineCases, DisconIndividualPitchKeyReachesTheController) {
+  const std::string c = std::string(FOWT_SOURCE_DIR) + "/cases/nrel5mw_fixed/steady_11p4mps.yaml";
+  const std::string lib = FOWT_TEST_DISCON;
+  const auto on = fowt::io::load_case(c, {"rotor.controller={type: discon, library: " + lib + ", individual_pitch: true}"});
+  const auto off = fowt::io::load_case(c, {"rotor.controller={type: discon, library: " + lib + "}"});
+  ASSERT_TRUE(std::holds_alternative<fowt::control::DisconParams>(on.system.rotor->controller));
+  EXPECT_TRUE(std::get<fowt::control::DisconParams>(on.system.rotor->controller).individual_pitch);
+  EXPECT_FALSE(std::get<fowt::control::DisconParams>(off.system.rotor->controller).individual_pitch);
 }

@@ -13,12 +13,15 @@ sha=$(git rev-parse --short=12 "$ref")
 jobs=${JOBS:-$(nproc)}
 build=${BUILD:-build}
 gen=$(command -v ninja >/dev/null && echo "-G Ninja" || true)
+# ccache, when the machine has it, shares the compiled objects between the reference and the tree.
+launcher=$(command -v ccache >/dev/null && echo "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache" || true)
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$root")}
 work="$root/build-regress"
 src="$work/$sha/src" refbuild="$work/$sha/build"
 mkdir -p "$work"
 if [[ ! -x $refbuild/bin/fowtsim ]]; then
   [[ -d $src ]] || git worktree add --detach "$src" "$sha" >/dev/null
-  cmake -S "$src" -B "$refbuild" $gen -DCMAKE_BUILD_TYPE=Release -DFOWT_BUILD_BENCH=OFF >/dev/null
+  cmake -S "$src" -B "$refbuild" $gen $launcher -DCMAKE_BUILD_TYPE=Release -DFOWT_BUILD_BENCH=OFF >/dev/null
   cmake --build "$refbuild" -j"$jobs" --target fowtsim discon_baseline_test
 fi
 [[ -f $build/CMakeCache.txt ]] || cmake -S . -B "$build" $gen -DCMAKE_BUILD_TYPE=Release >/dev/null
