@@ -19,14 +19,19 @@ struct CachePoint {
 /// Hermite (Catmull-Rom) splines in time. Cost per look-up is independent of the number of wave
 /// components. Values equal WaveField's at the grid times (same formulas, same stretching) up to
 /// float rounding (storage is float: 8 channels x 4 bytes per point and sample). Construction
-/// throws InputError for dt <= 0, t_end < 0 or a non-finite point. Built with a phasor recurrence
-/// in time per point (e^{i w (t+dt)} = e^{i w t} e^{i w dt}, re-seeded exactly every 64 steps),
-/// on all hardware threads (points are independent). Wheeler stretching is applied exactly per
-/// sample (depth profiles re-evaluated at the stretched depth every sample).
+/// throws InputError for dt <= 0, t_end < 0 or a non-finite point. Built by an inverse FFT per
+/// point for a spectral sea on an equally spaced frequency grid (any stretching but Wheeler), else
+/// with a phasor recurrence in time per point (e^{i w (t+dt)} = e^{i w t} e^{i w dt}, re-seeded
+/// exactly every 64 steps). Wheeler stretching is applied exactly per sample (depth profiles
+/// re-evaluated at the stretched depth every sample).
+///
+/// Points are independent: `threads` threads (the caller's budget; 0 is taken as 1, never more
+/// than the points) each take whole points, so the table is bit-identical whatever the count.
 class WaveKinematicsCache {
  public:
   WaveKinematicsCache() = default;
-  WaveKinematicsCache(const WaveField& field, std::vector<CachePoint> points, double t_end_s, double dt_s);
+  WaveKinematicsCache(const WaveField& field, std::vector<CachePoint> points, double t_end_s, double dt_s,
+                      std::size_t threads = 1);
 
   std::size_t size() const { return points_.size(); }
   /// Kinematics at point `i` and time t (0 <= t <= t_end; beyond, clamped).
@@ -40,6 +45,17 @@ class WaveKinematicsCache {
   double t_end() const { return t_last_s_; }
 
  private:
+  struct Tabulator;  ///< fills one point's samples (wave_kinematics_cache.cpp)
+
+  /// InputError unless dt > 0, t_end >= 0 and every point finite (radius >= 0).
+  void check_arguments(double t_end_s, double dt_s) const;
+  /// For components on an equally spaced frequency grid (and no Wheeler stretching): the FFT
+  /// length, the components' bins in `bins`, and dt_s_ refined to the repeat period / length;
+  /// else 0 (no FFT, dt_s_ kept).
+  std::size_t plan_fft(const WaveField& field, std::vector<long>& bins);
+  /// The time grid for t_end at dt_s_ (t_last_s_, n_times_) and the zeroed table.
+  void allocate(double t_end_s);
+
   /// Catmull-Rom weights and the first of the four samples around t (clamped to [0, t_last]).
   std::size_t stencil(double t_s, double w[4]) const;
 

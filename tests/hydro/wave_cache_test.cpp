@@ -108,6 +108,34 @@ TEST(CacheKinematics, RegularWaveAndStill) {
   EXPECT_THROW(WaveKinematicsCache(f, {{Vec3(0, 0, -5.0), -1.0}}, 10.0, 0.1), InputError);
 }
 
+// The thread count is the caller's budget, not a result: 1 and 2 threads (and more threads than
+// points) tabulate the same floats, on the recurrence path (Wheeler) and the FFT path (vertical).
+// Every stored sample is read at its grid time (weight 1 on it) and between grid times.
+TEST(CacheKinematics, BitIdenticalWhateverTheThreadCount) {
+  for (Stretching st : {Stretching::wheeler, Stretching::vertical}) {
+    const IrregularSea sea(st);
+    std::vector<CachePoint> pts;
+    for (int i = 0; i < 9; ++i)
+      pts.push_back({Vec3(4.0 * i - 15.0, 2.5 * i, 1.0 - 3.0 * i + 0.5), i % 3 == 0 ? 5.0 : 0.0});
+    const double dt = 0.45, t_end = 60.0;
+    const WaveKinematicsCache one(sea.field, pts, t_end, dt, 1);
+    // The FFT path refines dt to the sea's repeat period over 2^a 3^b 5^c samples; the recurrence keeps it.
+    EXPECT_EQ(one.dt() == dt, st == Stretching::wheeler) << one.dt();
+    for (std::size_t threads : {2u, 16u}) {
+      const WaveKinematicsCache many(sea.field, pts, t_end, dt, threads);
+      ASSERT_EQ(many.dt(), one.dt());
+      ASSERT_EQ(many.t_end(), one.t_end());
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        for (double u = 0.0; u * one.dt() <= one.t_end(); u += 0.5) {
+          const double t = u * one.dt();
+          EXPECT_EQ(channels(many.kinematics(i, t), many.elevation(i, t)), channels(one.kinematics(i, t), one.elevation(i, t)))
+              << "stretching " << int(st) << ", " << threads << " threads, point " << i << ", t " << t;
+        }
+      }
+    }
+  }
+}
+
 // Timing only (no assertion): run with --gtest_also_run_disabled_tests.
 TEST(CacheKinematics, DISABLED_BuildTiming) {
   SeaEnvironment env;
