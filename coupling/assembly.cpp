@@ -53,7 +53,8 @@ std::shared_ptr<const hydro::WaveKinematicsCache> kinematics_table(const SystemD
   if (dt <= 0.0) dt = wave_table_step(field.components());
   // The strips at the pose the run starts from (its initial displacement; about its equilibrium).
   return std::make_shared<const hydro::WaveKinematicsCache>(field, hull.cache_points(initial_pose(def)),
-                                                            def.sim.t_end_s + 2.0 * dt, dt);
+                                                            def.sim.t_end_s + 2.0 * dt, dt,
+                                                            static_cast<std::size_t>(std::max(1, def.sim.threads)));
 }
 
 struct MakeMooring {

@@ -61,6 +61,9 @@ struct SimulationOptions {
   double initial_tower_ss_m = 0.0;  ///< ... in the first side-side mode [m]
   WaveKinematicsMode wave_kinematics = WaveKinematicsMode::automatic;
   double wave_cache_dt_s = 0.0;  ///< 0 = automatic (a tenth of the shortest wave period, at most 0.25 s)
+  /// Threads the run may use (the wave-kinematics cache's build): the caller's budget, not the
+  /// case's (`run --threads`; a sweep's designs 1 each, as the sweep runs designs in parallel).
+  int threads = 1;
 };
 
 struct OutputOptions {
