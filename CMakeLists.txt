@@ -105,7 +105,9 @@ if(FOWT_PCH)
   foreach(lib fowt_hydro fowt_structure fowt_mooring fowt_aero fowt_control fowt_coupling fowt_analysis fowt_post fowt_io)
     target_precompile_headers(${lib} REUSE_FROM fowt_core)
   endforeach()
-  target_precompile_headers(fowtsim PRIVATE ${FOWT_PCH_HEADERS})
+  # fowtsim's own, with CLI11: a dozen of its files register options, and CLI11's header alone
+  # takes several seconds to parse.
+  target_precompile_headers(fowtsim PRIVATE ${FOWT_PCH_HEADERS} <CLI/CLI.hpp>)
 endif()
 
 if(FOWT_BUILD_TESTS)

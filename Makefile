@@ -4,7 +4,7 @@ BUILD      ?= build
 BUILD_ASAN ?= build-asan
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
-DEBS = cmake g++ make pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev libgtest-dev libhdf5-dev python3-matplotlib ninja-build
+DEBS = cmake g++ make pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev libgtest-dev libhdf5-dev libcli11-dev python3-matplotlib ninja-build
 
 .PHONY: all deps build demo test test-asan bench clean
 

@@ -1,6 +1,19 @@
 file(GLOB FOWT_APP_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(fowtsim ${FOWT_APP_SRC})
 target_link_libraries(fowtsim PRIVATE fowt_io fowt_post)
+# The command line is parsed with CLI11 (header-only; Debian: libcli11-dev): its CMake package, or
+# its header where a distribution ships no package file.
+find_package(CLI11 CONFIG QUIET)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(fowtsim PRIVATE CLI11::CLI11)
+else()
+  find_path(FOWT_CLI11_INCLUDE_DIR CLI/CLI.hpp)
+  if(NOT FOWT_CLI11_INCLUDE_DIR)
+    message(FATAL_ERROR "fowtsim needs CLI11 (CLI/CLI.hpp) for its command line: install libcli11-dev "
+                        "(`make deps` as root does), or give its prefix with -DCMAKE_PREFIX_PATH=...")
+  endif()
+  target_include_directories(fowtsim SYSTEM PRIVATE ${FOWT_CLI11_INCLUDE_DIR})
+endif()
 # Design sweeps run their designs in parallel threads (apps/cmd_sweep.cpp).
 find_package(OpenMP)
 if(OpenMP_CXX_FOUND)
