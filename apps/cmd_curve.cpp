@@ -6,8 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "apps/cli_options.hpp"
 #include "apps/commands.hpp"
 #include "core/error.hpp"
 #include "analysis/power_curve.hpp"
@@ -40,40 +43,33 @@ std::vector<double> range(const std::string& opt, const std::string& s) {
   return v;
 }
 
-}  // namespace
-
-int cmd_curve(const std::vector<std::string>& args) {
-  std::string case_path, out_dir = ".";
-  std::vector<double> winds = range("--wind", "3:25:1"), tsr = range("--tsr", "2:16:0.5"), pitch = range("--pitch", "-2:30:2");
+struct CurveArgs {
+  std::string case_path;
+  std::string out_dir = ".";
+  std::vector<double> winds = range("--wind", "3:25:1"), tsr = range("--tsr", "2:16:0.5"),
+                      pitch = range("--pitch", "-2:30:2");
   bool map = false;
   double rpm = NAN;
   std::vector<std::string> overrides;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError("curve: " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "-o" || a == "--output") out_dir = value();
-    else if (a == "--wind") winds = range(a, value());
-    else if (a == "--tsr") tsr = range(a, value());
-    else if (a == "--pitch") pitch = range(a, value());
-    else if (a == "--rpm") rpm = range(a, value()).front();
-    else if (a == "--map") map = true;
-    else if (a == "--set") overrides.push_back(value());
-    else if (!a.empty() && a[0] == '-')
-      throw InputError("curve: unknown option '" + a + "' (usage: fowtsim curve CASE.yaml [--wind A:B:STEP] | --map --rpm RPM "
-                       "[--tsr A:B:STEP] [--pitch A:B:STEP]; [-o DIR])");
-    else if (case_path.empty()) case_path = a;
-    else throw InputError("curve: one case file expected, got also '" + a + "'");
-  }
-  if (case_path.empty()) throw InputError("curve: usage: fowtsim curve CASE.yaml [--wind A:B:STEP] [--map --rpm RPM ...]");
+};
+
+/// A range option (A:B:STEP or one number) into `v`, checked when given.
+void add_range(CLI::App& cmd, const std::string& name, std::vector<double>& v, const std::string& help) {
+  cmd.add_option_function<std::string>(name, [&v, name](const std::string& s) { v = range(name, s); }, help)
+      ->type_name("A:B:STEP");
+}
+
+int run_curve(const CurveArgs& a) {
+  const std::string& case_path = a.case_path;
+  const std::string& out_dir = a.out_dir;
+  const std::vector<double>&winds = a.winds, &tsr = a.tsr, &pitch = a.pitch;
+  const double rpm = a.rpm;
   for (double w : winds)
     if (!(w > 0.0)) throw InputError("curve: --wind: speeds must be > 0 m/s");
-  const io::LoadedCase lc = io::load_case(case_path, overrides);
+  const io::LoadedCase lc = io::load_case(case_path, a.overrides);
   fs::create_directories(out_dir);
   const std::string stem = (fs::path(out_dir) / fs::path(case_path).stem()).string();
-  if (map) {
+  if (a.map) {
     if (!(rpm > 0.0)) throw InputError("curve: --map needs --rpm RPM > 0");
     for (double l : tsr)
       if (!(l > 0.0)) throw InputError("curve: --tsr: tip-speed ratios must be > 0");
@@ -113,6 +109,26 @@ int cmd_curve(const std::vector<std::string>& args) {
   }
   std::printf("-> %s_curve.csv\n", stem.c_str());
   return 0;
+}
+
+}  // namespace
+
+Action add_curve(CLI::App& cli) {
+  CLI::App* cmd = cli.add_subcommand(
+      "curve", "steady power, thrust, rotor speed, pitch vs wind (or --map: rotor Cp, Ct over TSR and pitch) -> CSV");
+  auto a = std::make_shared<CurveArgs>();
+  add_input_file(*cmd, a->case_path, "CASE.yaml", "the case file (its rotor and controller; docs/case_format.md)");
+  add_output_dir(*cmd, a->out_dir, "<case>_curve.csv (or with --map <case>_aeromap.csv)");
+  add_range(*cmd, "--wind", a->winds, "hub-height wind speeds [m/s] (default 3:25:1)");
+  cmd->add_flag("--map", a->map, "the aero map instead: Cp and Ct of the rotor at --rpm over --tsr and --pitch");
+  cmd->add_option_function<std::string>(
+         "--rpm", [a](const std::string& s) { a->rpm = range("--rpm", s).front(); },
+         "rotor speed of the --map [rpm], > 0")
+      ->type_name("RPM");
+  add_range(*cmd, "--tsr", a->tsr, "tip-speed ratios of the --map (default 2:16:0.5)");
+  add_range(*cmd, "--pitch", a->pitch, "blade pitch angles of the --map [deg] (default -2:30:2)");
+  add_case_overrides(*cmd, a->overrides);
+  return [a] { return run_curve(*a); };
 }
 
 }  // namespace fowt::apps

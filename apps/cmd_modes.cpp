@@ -9,10 +9,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include <Eigen/LU>
 
+#include "apps/cli_options.hpp"
 #include "apps/commands.hpp"
 #include "core/eigenproblems.hpp"
 #include "core/error.hpp"
@@ -124,23 +126,14 @@ void system_modes(coupling::FloatingPlatform& p, const std::string& stem) {
   }
 }
 
-}  // namespace
+struct ModesArgs {
+  std::string case_path;
+  std::string out_dir = ".";
+};
 
-int cmd_modes(const std::vector<std::string>& args) {
-  std::string case_path, out_dir = ".";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "-o" || args[i] == "--output") {
-      if (i + 1 >= args.size()) throw InputError("modes: " + args[i] + " needs a value");
-      out_dir = args[++i];
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw InputError("modes: unknown option '" + args[i] + "' (usage: fowtsim modes CASE.yaml [-o DIR])");
-    } else if (case_path.empty()) {
-      case_path = args[i];
-    } else {
-      throw InputError("modes: one case file expected, got also '" + args[i] + "'");
-    }
-  }
-  if (case_path.empty()) throw InputError("modes: usage: fowtsim modes CASE.yaml [-o DIR]");
+int run_modes(const ModesArgs& a) {
+  const std::string& case_path = a.case_path;
+  const std::string& out_dir = a.out_dir;
   io::LoadedCase lc = io::load_case(case_path);
   coupling::SystemDefinition sys = lc.system;
   // Still water, undisplaced, nothing to precompute.
@@ -158,6 +151,17 @@ int cmd_modes(const std::vector<std::string>& args) {
   system_modes(sim.platform(), stem);
   std::printf("\n-> %s_*modes.csv\n", stem.c_str());
   return 0;
+}
+
+}  // namespace
+
+Action add_modes(CLI::App& cli) {
+  CLI::App* cmd = cli.add_subcommand(
+      "modes", "natural frequencies and mode shapes: tower on a fixed base, whole system in still water -> CSV");
+  auto a = std::make_shared<ModesArgs>();
+  add_input_file(*cmd, a->case_path, "CASE.yaml", "the case file (docs/case_format.md)");
+  add_output_dir(*cmd, a->out_dir, "<case>_tower_modes.csv, <case>_tower_shapes.csv and <case>_system_modes.csv");
+  return [a] { return run_modes(*a); };
 }
 
 }  // namespace fowt::apps

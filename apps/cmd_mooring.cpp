@@ -1,6 +1,7 @@
 // fowtsim mooring CASE.yaml [-o DIR] [--range M] [--n N]: the mooring system on its own at
 // prescribed platform offsets (no dynamics): restoring force and line tensions vs surge, sway
 // and heave offset, the 6x6 stiffness and the line shapes at zero offset, as CSV.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "apps/cli_options.hpp"
 #include "apps/commands.hpp"
 #include "coupling/assembly.hpp"
 #include "core/error.hpp"
@@ -24,47 +26,8 @@ struct MooringArgs {
   std::string case_path;
   std::string out_dir = ".";
   double range_m = 30.0;
-  int n = 31;
+  double n = 31;  ///< offsets per axis (checked to be an integer >= 3)
 };
-
-double parse_number(const std::string& opt, const std::string& v) {
-  try {
-    std::size_t pos = 0;
-    const double x = std::stod(v, &pos);
-    if (pos == v.size()) return x;
-  } catch (const std::exception&) {
-  }
-  throw InputError("mooring: " + opt + " expects a number, got '" + v + "'");
-}
-
-MooringArgs parse(const std::vector<std::string>& args) {
-  MooringArgs r;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError("mooring: " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "-o" || a == "--output") {
-      r.out_dir = value();
-    } else if (a == "--range") {
-      r.range_m = parse_number(a, value());
-      if (!(r.range_m > 0.0 && std::isfinite(r.range_m))) throw InputError("mooring: --range must be > 0 m");
-    } else if (a == "--n") {
-      const double x = parse_number(a, value());
-      r.n = static_cast<int>(x);
-      if (r.n < 3 || r.n != x) throw InputError("mooring: --n must be an integer >= 3");
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("mooring: unknown option '" + a + "'");
-    } else if (r.case_path.empty()) {
-      r.case_path = a;
-    } else {
-      throw InputError("mooring: one case file expected, got a second: '" + a + "'");
-    }
-  }
-  if (r.case_path.empty()) throw InputError("mooring: missing CASE.yaml");
-  return r;
-}
 
 std::ofstream open_csv(const fs::path& p, const MooringArgs& a, const io::LoadedCase& c) {
   std::ofstream f(p);
@@ -74,10 +37,7 @@ std::ofstream open_csv(const fs::path& p, const MooringArgs& a, const io::Loaded
   return f;
 }
 
-}  // namespace
-
-int cmd_mooring(const std::vector<std::string>& args) {
-  const MooringArgs a = parse(args);
+int run_mooring(const MooringArgs& a) {
   const io::LoadedCase c = io::load_case(a.case_path);
   if (!fowt::mooring::has_mooring(c.system.mooring)) throw InputError("mooring: " + a.case_path + " has no mooring (model: none)");
   std::unique_ptr<mooring::MooringModel> m = fowt::coupling::build_mooring(c.system);
@@ -96,9 +56,10 @@ int cmd_mooring(const std::vector<std::string>& args) {
     for (std::size_t i = 0; i < nl; ++i) f << ",ANCHTEN" << i + 1 << "_N";
     f << "\n";
     const char* names[3] = {"surge", "sway", "heave"};
+    const int n = static_cast<int>(a.n);
     for (int d = 0; d < 3; ++d) {
-      for (int k = 0; k < a.n; ++k) {
-        const double x = -a.range_m + 2.0 * a.range_m * k / (a.n - 1);
+      for (int k = 0; k < n; ++k) {
+        const double x = -a.range_m + 2.0 * a.range_m * k / (n - 1);
         RigidMotion p;
         p.position_m[d] = x;
         const Wrench w = m->loads(0.0, p);
@@ -144,6 +105,24 @@ int cmd_mooring(const std::vector<std::string>& args) {
   std::fprintf(stderr, "fowtsim mooring: %zu lines -> %s, %s, %s\n", nl, off_path.string().c_str(),
                k_path.string().c_str(), s_path.string().c_str());
   return 0;
+}
+
+}  // namespace
+
+Action add_mooring(CLI::App& cli) {
+  CLI::App* cmd = cli.add_subcommand(
+      "mooring", "mooring alone: restoring force and tensions vs offset, 6x6 stiffness, line shapes -> CSV");
+  auto a = std::make_shared<MooringArgs>();
+  add_input_file(*cmd, a->case_path, "CASE.yaml", "the case file (its mooring section; docs/case_format.md)");
+  add_output_dir(*cmd, a->out_dir,
+                 "<case>_mooring_offsets.csv, <case>_mooring_stiffness.csv and <case>_mooring_shape.csv");
+  add_number(*cmd, "--range", a->range_m, "M", "offsets from -M to +M in surge, sway and heave [m] (default 30)");
+  add_number(*cmd, "--n", a->n, "N", "offsets per axis, an integer >= 3 (default 31)");
+  return [a] {
+    if (!(a->range_m > 0.0)) throw InputError("mooring: --range must be > 0 m");
+    if (a->n < 3 || a->n != std::floor(a->n)) throw InputError("mooring: --n must be an integer >= 3");
+    return run_mooring(*a);
+  };
 }
 
 }  // namespace fowt::apps

@@ -18,13 +18,14 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <optional>
-#include <set>
 #include <span>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "apps/cli_options.hpp"
 #include "apps/commands.hpp"
 #include "core/error.hpp"
 #include "core/suggest.hpp"
@@ -59,16 +60,6 @@ struct PostArgs {
   std::vector<std::string> compare;  ///< rao --compare: other RAO tables overlaid on the plot
 };
 
-double parse_number(const std::string& cmd, const std::string& opt, const std::string& v) {
-  try {
-    std::size_t pos = 0;
-    const double x = std::stod(v, &pos);
-    if (pos == v.size() && std::isfinite(x)) return x;
-  } catch (const std::exception&) {
-  }
-  throw InputError(cmd + ": " + opt + " expects a number, got '" + v + "'");
-}
-
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
@@ -81,75 +72,41 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-/// Options each command accepts (besides RUN.out).
-const std::set<std::string>& allowed(const std::string& cmd) {
-  static const std::set<std::string> stats = {"--start", "--end",      "-c",         "--channels", "-o",
-                                              "--output", "--exceedance", "--duration", "--plot"};
-  static const std::set<std::string> psd = {"--start", "--end", "-c", "--channels", "-o", "--output", "--segment",
-                                            "--plot"};
-  static const std::set<std::string> rao = {"--start", "--end",     "-c",     "--channels", "-o",
-                                            "--output", "--segment", "--wave", "--band",     "--plot", "--compare"};
-  return cmd == "stats" ? stats : cmd == "psd" ? psd : rao;
+/// RUN.out and the options every post-processing command takes: the time window and the channels.
+std::shared_ptr<PostArgs> add_post_options(CLI::App& cmd) {
+  auto a = std::make_shared<PostArgs>();
+  a->cmd = cmd.get_name();
+  add_input_file(cmd, a->run_path, "RUN.out", "an OpenFAST-style text time series (ours or OpenFAST's)");
+  add_number(cmd, "--start", a->window.t_start_s, "T", "leave out the samples before T [s] (default: the first)");
+  add_number(cmd, "--end", a->window.t_end_s, "T", "leave out the samples after T [s] (default: the last)");
+  add_repeatable(cmd, "-c,--channels", a->channels, "CH,..",
+                 "channels, comma-separated, names case-insensitive; repeatable (default: every one but Time)");
+  return a;
 }
 
-PostArgs parse(const std::vector<std::string>& args, const std::string& cmd) {
-  PostArgs r;
-  r.cmd = cmd;
-  const auto& ok = allowed(cmd);
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError(cmd + ": " + a + " needs a value");
-      return args[++i];
-    };
-    if (!a.empty() && a[0] == '-' && a.size() > 1 && !ok.count(a)) {
-      std::string list;
-      for (const auto& o : ok) list += (list.empty() ? "" : ", ") + o;
-      throw InputError(cmd + ": unknown option '" + a + "' (options: " + list + ")");
-    }
-    if (a == "--start") {
-      r.window.t_start_s = parse_number(cmd, a, value());
-    } else if (a == "--end") {
-      r.window.t_end_s = parse_number(cmd, a, value());
-    } else if (a == "-c" || a == "--channels") {
-      for (auto& c : split_list(value())) r.channels.push_back(c);
-    } else if (a == "-o" || a == "--output") {
-      r.output = value();
-    } else if (a == "--exceedance") {
-      r.exceedance = true;
-    } else if (a == "--duration") {
-      r.duration_s = parse_number(cmd, a, value());
-      r.duration_given = true;
-      if (!(r.duration_s > 0.0)) throw InputError(cmd + ": --duration must be > 0 s");
-    } else if (a == "--plot") {
-      r.plot = true;
-    } else if (a == "--segment") {
-      r.segment_s = parse_number(cmd, a, value());
-      if (!(r.segment_s > 0.0)) throw InputError(cmd + ": --segment must be > 0 s");
-    } else if (a == "--wave") {
-      r.wave = value();
-    } else if (a == "--compare") {
-      r.compare.push_back(value());
-      if (!fs::exists(r.compare.back())) throw InputError(cmd + ": --compare: no file " + r.compare.back());
-      r.plot = true;
-    } else if (a == "--band") {
-      const std::string v = value();
-      const auto colon = v.find(':');
-      if (colon == std::string::npos) throw InputError(cmd + ": --band expects F1:F2 in Hz, got '" + v + "'");
-      post::FrequencyBand b{parse_number(cmd, a, v.substr(0, colon)), parse_number(cmd, a, v.substr(colon + 1))};
-      if (!(b.f_min_Hz >= 0.0 && b.f_min_Hz < b.f_max_Hz))
-        throw InputError(cmd + ": --band F1:F2 needs 0 <= F1 < F2 (Hz), got '" + v + "'");
-      r.band = b;
-    } else if (r.run_path.empty()) {
-      r.run_path = a;
-    } else {
-      throw InputError(cmd + ": one .out file expected, got a second: '" + a + "'");
-    }
-  }
-  if (r.run_path.empty()) throw InputError(cmd + ": missing RUN.out (an OpenFAST-style text time series)");
-  if (r.duration_given && !r.exceedance) throw InputError(cmd + ": --duration goes with --exceedance");
-  if (!(r.window.t_start_s <= r.window.t_end_s)) throw InputError(cmd + ": --start is after --end");
-  return r;
+/// --segment S: the Welch segment length (psd, rao).
+void add_segment(CLI::App& cmd, const std::shared_ptr<PostArgs>& a) {
+  cmd.add_option_function<std::string>(
+         "--segment",
+         [a](const std::string& v) {
+           a->segment_s = parse_number(a->cmd, "--segment", v);
+           if (!(a->segment_s > 0.0)) throw InputError(a->cmd + ": --segment must be > 0 s");
+         },
+         "Welch segment length [s] (default: 8 segments in the window, 50 % overlap)")
+      ->type_name("S");
+}
+
+/// The checks of values alone (before the .out is read): the channels split, the window ordered.
+void check_post_args(PostArgs& a) {
+  std::vector<std::string> channels;
+  for (const auto& v : a.channels)
+    for (auto& c : split_list(v)) channels.push_back(c);
+  a.channels = channels;
+  if (a.duration_given && !a.exceedance) throw InputError(a.cmd + ": --duration goes with --exceedance");
+  if (!(a.window.t_start_s <= a.window.t_end_s)) throw InputError(a.cmd + ": --start is after --end");
+  for (const auto& c : a.compare)
+    if (!fs::exists(c)) throw InputError(a.cmd + ": --compare: no file " + c);
+  if (!a.compare.empty()) a.plot = true;
 }
 
 std::string lower(std::string s) {
@@ -268,12 +225,9 @@ io::OutTable read_table(const PostArgs& a) {
   return t;
 }
 
-}  // namespace
-
 // ----------------------------------------------------------------------------------------------
 
-int cmd_stats(const std::vector<std::string>& args) {
-  const PostArgs a = parse(args, "stats");
+int run_stats(const PostArgs& a) {
   const io::OutTable t = read_table(a);
   const std::vector<std::size_t> ch = channel_list(t, a.channels, a);
   const auto& time = t.columns[0];
@@ -365,8 +319,7 @@ int cmd_stats(const std::vector<std::string>& args) {
   return 0;
 }
 
-int cmd_psd(const std::vector<std::string>& args) {
-  const PostArgs a = parse(args, "psd");
+int run_psd(const PostArgs& a) {
   const io::OutTable t = read_table(a);
   const std::vector<std::size_t> ch = channel_list(t, a.channels, a);
   const Sampled w = sampled_window(t, a);
@@ -410,8 +363,7 @@ int cmd_psd(const std::vector<std::string>& args) {
   return 0;
 }
 
-int cmd_rao(const std::vector<std::string>& args) {
-  const PostArgs a = parse(args, "rao");
+int run_rao(const PostArgs& a) {
   const io::OutTable t = read_table(a);
   const std::size_t iw = channel_index(t, a.wave, a);
   std::vector<std::size_t> ch;
@@ -471,6 +423,76 @@ int cmd_rao(const std::vector<std::string>& args) {
     std::fprintf(stderr, "fowtsim rao: plot -> %s\n", png.string().c_str());
   }
   return 0;
+}
+
+}  // namespace
+
+Action add_stats(CLI::App& cli) {
+  CLI::App* cmd = cli.add_subcommand("stats", "statistics of the channels of a .out (docs/postprocessing.md)");
+  const auto a = add_post_options(*cmd);
+  cmd->add_option("-o,--output", a->output,
+                  "unlike the other commands a FILE, not a folder: the statistics table (default: stdout); "
+                  "the exceedance table and plots go beside it as <stem>_exceedance.csv, ... (<stem>: FILE "
+                  "without .csv)")
+      ->type_name("FILE.csv");
+  cmd->add_flag("--exceedance", a->exceedance,
+                "also Tz, the most probable maximum over --duration, and the peaks' exceedance table");
+  cmd->add_option_function<std::string>(
+         "--duration",
+         [a](const std::string& v) {
+           a->duration_s = parse_number("stats", "--duration", v);
+           a->duration_given = true;
+           if (!(a->duration_s > 0.0)) throw InputError("stats: --duration must be > 0 s");
+         },
+         "the storm duration of the most probable maximum [s] (default 10800, 3 h); with --exceedance")
+      ->type_name("S");
+  add_plot(*cmd, a->plot, "the time series into <stem>_timeseries.png, and with --exceedance the curves into "
+                           "<stem>_exceedance.png (<stem>: FILE.csv without .csv, or ./<run> without -o)");
+  return [a] {
+    check_post_args(*a);
+    return run_stats(*a);
+  };
+}
+
+Action add_psd(CLI::App& cli) {
+  CLI::App* cmd = cli.add_subcommand("psd", "Welch power spectral densities of the channels of a .out -> DIR/<run>_psd.csv");
+  const auto a = add_post_options(*cmd);
+  add_output_dir(*cmd, a->output, "<run>_psd.csv (and <run>_psd.png)");
+  add_segment(*cmd, a);
+  add_plot(*cmd, a->plot, "the spectra into <run>_psd.png");
+  return [a] {
+    check_post_args(*a);
+    return run_psd(*a);
+  };
+}
+
+Action add_rao(CLI::App& cli) {
+  CLI::App* cmd = cli.add_subcommand(
+      "rao", "RAOs (transfer functions from the wave elevation) of the channels of a .out -> DIR/<run>_rao.csv");
+  const auto a = add_post_options(*cmd);
+  add_output_dir(*cmd, a->output, "<run>_rao.csv (and <run>_rao.png)");
+  cmd->add_option("--wave", a->wave, "the input channel, the wave elevation (default Wave1Elev)")->type_name("CH");
+  cmd->add_option_function<std::string>(
+         "--band",
+         [a](const std::string& v) {
+           const auto colon = v.find(':');
+           if (colon == std::string::npos) throw InputError("rao: --band expects F1:F2 in Hz, got '" + v + "'");
+           post::FrequencyBand b{parse_number("rao", "--band", v.substr(0, colon)),
+                                 parse_number("rao", "--band", v.substr(colon + 1))};
+           if (!(b.f_min_Hz >= 0.0 && b.f_min_Hz < b.f_max_Hz))
+             throw InputError("rao: --band F1:F2 needs 0 <= F1 < F2 (Hz), got '" + v + "'");
+           a->band = b;
+         },
+         "frequencies of the table [Hz] (default: where the wave spectrum is >= 5 % of its peak)")
+      ->type_name("F1:F2");
+  add_segment(*cmd, a);
+  add_plot(*cmd, a->plot, "the RAOs into <run>_rao.png");
+  add_repeatable(*cmd, "--compare", a->compare, "RAO.csv",
+                 "another RAO table (a `rao` or `linear` CSV) overlaid dashed on the plot; implies --plot; repeatable");
+  return [a] {
+    check_post_args(*a);
+    return run_rao(*a);
+  };
 }
 
 }  // namespace fowt::apps

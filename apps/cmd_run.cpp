@@ -1,10 +1,17 @@
+// fowtsim run CASE.yaml [-o DIR] [-q] [--set KEY.PATH=VALUE ...]: the time-domain
+// simulation of a case -> DIR/<case>.out, <case>.sum.txt (and <case>.events.csv);
+// fowtsim check CASE.yaml [--set ...]: the same case read and its system built, nothing simulated.
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
 
+#include "apps/cli_options.hpp"
 #include "apps/commands.hpp"
 #include "core/error.hpp"
 #include "analysis/simulation.hpp"
@@ -24,27 +31,19 @@ struct RunArgs {
   std::vector<std::string> overrides;  ///< --set key.path=VALUE
 };
 
-RunArgs parse(const std::vector<std::string>& args, const char* cmd) {
-  RunArgs r;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "-o" || args[i] == "--output") {
-      if (i + 1 >= args.size()) throw InputError(std::string(cmd) + ": -o needs a directory");
-      r.out_dir = args[++i];
-    } else if (args[i] == "--set") {
-      if (i + 1 >= args.size()) throw InputError(std::string(cmd) + ": --set needs key.path=VALUE");
-      r.overrides.push_back(args[++i]);
-    } else if (args[i] == "--quiet" || args[i] == "-q") {
-      r.quiet = true;
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw InputError(std::string(cmd) + ": unknown option '" + args[i] + "'");
-    } else if (r.case_path.empty()) {
-      r.case_path = args[i];
-    } else {
-      throw InputError(std::string(cmd) + ": one case file expected, got a second: '" + args[i] + "'");
-    }
+/// The options `run` and `check` share (`check` takes `run`'s command line, writes nothing).
+std::shared_ptr<RunArgs> add_run_options(CLI::App& cmd, bool check) {
+  auto a = std::make_shared<RunArgs>();
+  add_input_file(cmd, a->case_path, "CASE.yaml", "the case file (docs/case_format.md)");
+  add_case_overrides(cmd, a->overrides);
+  if (check) {
+    cmd.add_option("-o,--output", a->out_dir, "accepted as for run and ignored: check writes no files")->type_name("DIR");
+    cmd.add_flag("-q,--quiet", a->quiet, "accepted as for run and ignored: check prints one line");
+  } else {
+    add_output_dir(cmd, a->out_dir, "<case>.out (the time series), <case>.sum.txt and <case>.events.csv");
+    cmd.add_flag("-q,--quiet", a->quiet, "no progress bar, events or timing on stderr");
   }
-  if (r.case_path.empty()) throw InputError(std::string(cmd) + ": missing CASE.yaml");
-  return r;
+  return a;
 }
 
 void progress_bar(double f) {
@@ -56,19 +55,7 @@ void progress_bar(double f) {
   std::fflush(stderr);
 }
 
-}  // namespace
-
-int cmd_check(const std::vector<std::string>& args) {
-  const RunArgs a = parse(args, "check");
-  const io::LoadedCase c = io::load_case(a.case_path, a.overrides);
-  analysis::Simulation sim(c.system);
-  std::printf("%s: valid (%zu hull members, %zu output channels)\n", a.case_path.c_str(),
-              c.system.hull.members.size(), sim.channels().size());
-  return 0;
-}
-
-int cmd_run(const std::vector<std::string>& args) {
-  const RunArgs a = parse(args, "run");
+int run_case(const RunArgs& a) {
   const io::LoadedCase c = io::load_case(a.case_path, a.overrides);
   analysis::Simulation sim(c.system);
   std::error_code ec;
@@ -120,6 +107,26 @@ int cmd_run(const std::vector<std::string>& args) {
     std::fprintf(stderr, "fowtsim: %g s simulated in %.2f s wall (%.0fx real time) -> %s\n", s.t_reached_s, s.wall_s,
                  s.wall_s > 0 ? s.t_reached_s / s.wall_s : 0.0, out_path.c_str());
   return 0;
+}
+
+}  // namespace
+
+Action add_check(CLI::App& cli) {
+  CLI::App* cmd = cli.add_subcommand("check", "validate a case file, simulate nothing");
+  const auto a = add_run_options(*cmd, true);
+  return [a] {
+    const io::LoadedCase c = io::load_case(a->case_path, a->overrides);
+    analysis::Simulation sim(c.system);
+    std::printf("%s: valid (%zu hull members, %zu output channels)\n", a->case_path.c_str(),
+                c.system.hull.members.size(), sim.channels().size());
+    return 0;
+  };
+}
+
+Action add_run(CLI::App& cli) {
+  CLI::App* cmd = cli.add_subcommand("run", "time-domain simulation -> DIR/<case>.out (OpenFAST-style text)");
+  const auto a = add_run_options(*cmd, false);
+  return [a] { return run_case(*a); };
 }
 
 }  // namespace fowt::apps

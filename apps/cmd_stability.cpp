@@ -7,8 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "apps/cli_options.hpp"
 #include "apps/commands.hpp"
 #include "apps/plot_runner.hpp"
 #include "core/error.hpp"
@@ -30,28 +33,18 @@ std::string num(double v) {
   return b;
 }
 double deg(double rad) { return rad / kDegToRad; }
-}  // namespace
 
-int cmd_stability(const std::vector<std::string>& args) {
-  std::string case_path, out_dir = ".";
+struct StabilityArgs {
+  std::string case_path;
+  std::string out_dir = ".";
   bool plot = false;
   std::vector<std::string> overrides;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw InputError("stability: " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "-o" || a == "--output") out_dir = value();
-    else if (a == "--plot") plot = true;
-    else if (a == "--set") overrides.push_back(value());
-    else if (!a.empty() && a[0] == '-')
-      throw InputError("stability: unknown option '" + a + "' (usage: fowtsim stability CASE.yaml [-o DIR] [--plot] [--set KEY=VALUE])");
-    else if (case_path.empty()) case_path = a;
-    else throw InputError("stability: one case file expected, got also '" + a + "'");
-  }
-  if (case_path.empty()) throw InputError("stability: usage: fowtsim stability CASE.yaml [-o DIR] [--plot]");
-  const io::LoadedCase lc = io::load_case(case_path, overrides);
+};
+
+int run_stability(const StabilityArgs& a) {
+  const std::string& case_path = a.case_path;
+  const std::string& out_dir = a.out_dir;
+  const io::LoadedCase lc = io::load_case(case_path, a.overrides);
   const coupling::SystemDefinition& sys = lc.system;
   if (sys.hull.members.empty()) throw InputError("stability: " + case_path + " has no hull (a fixed-base case)");
   const auto p = coupling::build_system(sys, {.waves = false}).platform;
@@ -107,12 +100,25 @@ int cmd_stability(const std::vector<std::string>& args) {
   std::printf("-> %s\n-> %s\n", gz_path.c_str(), sum_path.c_str());
   gz.close();
   sum.close();
-  if (plot) {
+  if (a.plot) {
     const std::string png = stem + "_stability.png";
     run_plot_script("stability", {"stability", "--out", png, gz_path}, {fs::path(gz_path), fs::path(sum_path)});
     std::printf("-> %s\n", png.c_str());
   }
   return 0;
+}
+
+}  // namespace
+
+Action add_stability(CLI::App& cli) {
+  CLI::App* cmd = cli.add_subcommand(
+      "stability", "intact and damaged static stability: equilibrium, GZ curves, wind heeling, downflooding -> CSV");
+  auto a = std::make_shared<StabilityArgs>();
+  add_input_file(*cmd, a->case_path, "CASE.yaml", "the case file (its `stability:` and `flooding:`; docs/flooding.md)");
+  add_output_dir(*cmd, a->out_dir, "<case>_stability_gz.csv and <case>_stability.csv");
+  add_plot(*cmd, a->plot, "the GZ curves into <case>_stability.png");
+  add_case_overrides(*cmd, a->overrides);
+  return [a] { return run_stability(*a); };
 }
 
 }  // namespace fowt::apps

@@ -1,4 +1,4 @@
-// fowtsim sweep STUDY.yaml [-o DIR] [--threads N] [--plot]: a design study (docs/sweep.md). Each design is the
+// fowtsim sweep STUDY.yaml [-o DIR] [--threads N] [--plot] [--hdf5]: a design study (docs/sweep.md). Each design is the
 // base case with the study's parameters set; stages: linear screening (natural periods, RAO peaks,
 // significant responses), then, for the designs that pass its filters, a time-domain run
 // (statistics and spectral peak of chosen channels). Designs run in parallel (OpenMP); processes
@@ -7,6 +7,8 @@
 // per design and stage, in design order, whatever the thread or rank count (and with --hdf5 the same
 // table as OUTPUT/summary.h5). A failing design is a row with its message; the sweep goes on and
 // exits 0 with a warning count.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
@@ -24,6 +27,7 @@
 #include <omp.h>
 #endif
 
+#include "apps/cli_options.hpp"
 #include "apps/commands.hpp"
 #include "apps/plot_runner.hpp"
 #include "apps/sweep_study.hpp"
@@ -215,185 +219,177 @@ int env_int(const char* a, const char* b, int fallback) {
   return fallback;
 }
 
-}  // namespace
-
-int cmd_sweep(const std::vector<std::string>& args) {
-  std::string study_path, out_override;
-  int threads = -1;
+struct SweepArgs {
+  std::string study_path;
+  std::string out_override;  ///< -o: instead of the study's `output:`
+  int threads = 0;           ///< --threads per process; 0: the study's `threads:`, else OpenMP's default
   bool plot = false, hdf5 = false;
-  const char* usage = "fowtsim sweep STUDY.yaml [-o DIR] [--threads N] [--plot] [--hdf5]";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--threads") {
-      if (i + 1 >= args.size()) throw InputError("sweep: --threads needs a number");
-      threads = std::atoi(args[++i].c_str());
-      if (threads < 1) throw InputError("sweep: --threads must be >= 1");
-    } else if (a == "--plot") {
-      plot = true;
-    } else if (a == "--hdf5") {
-      if (!io::hdf5_available())
-        throw InputError("sweep: --hdf5: this fowtsim was built without HDF5 (install libhdf5-dev, re-run cmake and rebuild)");
-      hdf5 = true;
-    } else if (a == "-o" || a == "--output") {
-      if (i + 1 >= args.size()) throw InputError("sweep: " + a + " needs a folder");
-      out_override = args[++i];
-    } else if (!a.empty() && a[0] == '-') {
-      throw InputError("sweep: unknown option '" + a + "' (usage: " + usage + ")");
-    } else if (study_path.empty()) {
-      study_path = a;
-    } else {
-      throw InputError("sweep: one study file expected, got also '" + a + "'");
-    }
-  }
-  if (study_path.empty()) throw InputError(std::string("sweep: usage: ") + usage);
-  const StudyDefinition st = read_study(study_path);  // `output: {hdf5: true}` checks that HDF5 is built in
-  hdf5 = hdf5 || st.hdf5;
-  const fs::path out = out_override.empty() ? fs::path(st.output_dir) : fs::path(out_override), dir = out / "designs";
-  fs::create_directories(dir);
-  const std::size_t nd = st.design_values.size();
-  // Processes started by mpirun (OpenMPI, MPICH) share the designs by rank: design i is rank
-  // (i mod size)'s. Ranks work on their own files; the last to finish writes the summary.
-  const int size = std::max(1, env_int("OMPI_COMM_WORLD_SIZE", "PMI_SIZE", 1));
-  const int rank = std::clamp(env_int("OMPI_COMM_WORLD_RANK", "PMI_RANK", 0), 0, size - 1);
-  if (threads < 0 && st.threads > 0) threads = st.threads;
-#ifdef _OPENMP
-  if (threads > 0) omp_set_num_threads(threads);
-  const int used_threads = omp_get_max_threads();
-#else
-  const int used_threads = 1;
-#endif
-  std::vector<std::size_t> mine;
-  for (std::size_t i = 0; i < nd; ++i)
-    if (static_cast<int>(i % static_cast<std::size_t>(size)) == rank) mine.push_back(i);
-  std::printf("fowtsim sweep: %s: %zu designs (%s%s), rank %d of %d: %zu of them, %d thread(s)\n", study_path.c_str(), nd,
-              st.linear ? "linear" : "", st.time_domain ? (st.linear ? " + time domain" : "time domain") : "", rank, size,
-              mine.size(), used_threads);
-  std::fflush(stdout);
-  const std::string stage_td = "td t_end=" + num(st.td_t_end_s) + " start=" + num(st.td_start_s) + " ch=" +
-                               [&] { std::string s; for (const auto& c : st.td_channels) s += c + ";"; return s; }();
-  std::string filter_text;
-  for (const auto& f : st.filters) filter_text += f.text + ";";
-  const auto t0 = std::chrono::steady_clock::now();
+};
+
+/// What the stages of every design share.
+struct SweepContext {
+  const StudyDefinition& st;
+  fs::path dir;             ///< OUTPUT/designs: one file per design and stage
+  std::string stage_td;     ///< the time-domain settings, part of its stage key
+  std::string filter_text;  ///< the filters, part of its stage key
+};
+
+/// Stages computed, reused from an earlier run, failed.
+struct StageCounts {
   int computed = 0, reused = 0, failed = 0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : computed, reused, failed)
-  for (std::size_t k = 0; k < mine.size(); ++k) {
-    const std::size_t i = mine[k];
-    char id[32];
-    std::snprintf(id, sizeof id, "d%04zu", i + 1);
-    std::string case_hash;
-    coupling::SystemDefinition sys;
-    std::string load_error;
-    try {
-      const io::LoadedCase lc = io::load_case(st.base_case, design_overrides(st, i));
-      case_hash = lc.content_hash;
-      sys = lc.system;
-    } catch (const Error& e) {
-      load_error = e.what();
-      case_hash = "invalid:" + io::fnv1a_hex(load_error);
-    }
-    StageResult lin;
-    if (st.linear) {
-      const std::string key = io::fnv1a_hex(case_hash + "|linear");
-      const fs::path p = dir / (std::string(id) + "_linear.csv");
-      if (read_result(p, key, lin)) {
-        ++reused;
-      } else {
-        const auto t1 = std::chrono::steady_clock::now();
-        try {
-          if (!load_error.empty()) throw InputError(load_error);
-          lin = linear_stage(sys);
-        } catch (const Error& e) {
-          lin = StageResult{};
-          lin.status = std::string("failed: ") + e.what();
-        }
-        write_result(p, key, lin);
-        ++computed;
-#pragma omp critical(sweep_print)
-        {
-          std::printf("  %s linear %s (%.1f s)\n", id, lin.status.substr(0, 120).c_str(),
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
-          std::fflush(stdout);
-        }
-      }
-      if (lin.status != "ok") ++failed;
-    }
-    if (st.time_domain) {
-      const std::string key = io::fnv1a_hex(case_hash + "|" + stage_td + "|" + filter_text + "|" + lin.status);
-      const fs::path p = dir / (std::string(id) + "_time_domain.csv");
-      StageResult td;
-      if (read_result(p, key, td)) {
-        ++reused;
-      } else {
-        const auto t1 = std::chrono::steady_clock::now();
-        std::string skip;
-        if (st.linear && lin.status != "ok") skip = "skipped: the linear stage failed";
-        for (const auto& f : st.filters) {
-          if (!skip.empty()) break;
-          double v = NAN;
-          bool found = false;
-          for (const auto& m : lin.metrics)
-            if (m.first == f.metric) {
-              v = m.second;
-              found = true;
-            }
-          if (!found) skip = "skipped: no linear metric '" + f.metric + "'";
-          else if (!(std::isfinite(v) && f.passes(v))) skip = "skipped: not " + f.text + " (" + num(v) + ")";
-        }
-        if (!skip.empty()) {
-          td.status = skip;
-        } else {
-          try {
-            if (!load_error.empty()) throw InputError(load_error);
-            td = time_domain_stage(sys, st, st.td_keep_outputs ? (dir / (std::string(id) + ".out")).string() : std::string());
-          } catch (const Error& e) {
-            td = StageResult{};
-            td.status = std::string("failed: ") + e.what();
-          }
-        }
-        write_result(p, key, td);
-        ++computed;
-#pragma omp critical(sweep_print)
-        {
-          std::printf("  %s time domain %s (%.1f s)\n", id, td.status.substr(0, 120).c_str(),
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
-          std::fflush(stdout);
-        }
-      }
-      if (td.status.rfind("failed", 0) == 0) ++failed;
-    }
+};
+
+std::string design_id(std::size_t i) {
+  char id[32];
+  std::snprintf(id, sizeof id, "d%04zu", i + 1);
+  return id;
+}
+
+/// A design's case, or why it could not be read (its stages then fail with that message).
+struct DesignCase {
+  coupling::SystemDefinition sys;
+  std::string hash;   ///< of the case content, or of the error
+  std::string error;  ///< "" when read
+};
+
+DesignCase load_design(const StudyDefinition& st, std::size_t i) {
+  DesignCase d;
+  try {
+    const io::LoadedCase lc = io::load_case(st.base_case, design_overrides(st, i));
+    d.hash = lc.content_hash;
+    d.sys = lc.system;
+  } catch (const Error& e) {
+    d.error = e.what();
+    d.hash = "invalid:" + io::fnv1a_hex(d.error);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("rank %d: %d stage(s) computed, %d reused, in %.2f s wall\n", rank, computed, reused, wall);
-  // The summary, when every design's stages are on disk (the last rank to finish writes it).
-  std::vector<std::string> stages;
+  return d;
+}
+
+/// One stage computed: its file written (with `key`), a line on stdout.
+void finish_stage(const fs::path& p, const std::string& key, const StageResult& r, const std::string& what,
+                  std::chrono::steady_clock::time_point t1, StageCounts& n) {
+  write_result(p, key, r);
+  ++n.computed;
+#pragma omp critical(sweep_print)
+  {
+    std::printf("  %s %s (%.1f s)\n", what.c_str(), r.status.substr(0, 120).c_str(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+    std::fflush(stdout);
+  }
+}
+
+/// The linear stage of a design: its file if it has the key, else computed.
+StageResult design_linear(const SweepContext& c, const std::string& id, const DesignCase& d, StageCounts& n) {
+  StageResult lin;
+  const std::string key = io::fnv1a_hex(d.hash + "|linear");
+  const fs::path p = c.dir / (id + "_linear.csv");
+  if (read_result(p, key, lin)) {
+    ++n.reused;
+  } else {
+    const auto t1 = std::chrono::steady_clock::now();
+    try {
+      if (!d.error.empty()) throw InputError(d.error);
+      lin = linear_stage(d.sys);
+    } catch (const Error& e) {
+      lin = StageResult{};
+      lin.status = std::string("failed: ") + e.what();
+    }
+    finish_stage(p, key, lin, id + " linear", t1, n);
+  }
+  if (lin.status != "ok") ++n.failed;
+  return lin;
+}
+
+/// Why the time-domain stage is skipped after the linear one ("" if it runs): the linear stage
+/// failed, or a filter has no metric or does not pass.
+std::string filter_skip(const StudyDefinition& st, const StageResult& lin) {
+  if (st.linear && lin.status != "ok") return "skipped: the linear stage failed";
+  for (const auto& f : st.filters) {
+    double v = NAN;
+    bool found = false;
+    for (const auto& m : lin.metrics)
+      if (m.first == f.metric) {
+        v = m.second;
+        found = true;
+      }
+    if (!found) return "skipped: no linear metric '" + f.metric + "'";
+    if (!(std::isfinite(v) && f.passes(v))) return "skipped: not " + f.text + " (" + num(v) + ")";
+  }
+  return "";
+}
+
+/// The time-domain stage of a design (after its linear stage `lin`, "ok" without one).
+void design_time_domain(const SweepContext& c, const std::string& id, const DesignCase& d, const StageResult& lin,
+                        StageCounts& n) {
+  const std::string key = io::fnv1a_hex(d.hash + "|" + c.stage_td + "|" + c.filter_text + "|" + lin.status);
+  const fs::path p = c.dir / (id + "_time_domain.csv");
+  StageResult td;
+  if (read_result(p, key, td)) {
+    ++n.reused;
+  } else {
+    const auto t1 = std::chrono::steady_clock::now();
+    const std::string skip = filter_skip(c.st, lin);
+    if (!skip.empty()) {
+      td.status = skip;
+    } else {
+      try {
+        if (!d.error.empty()) throw InputError(d.error);
+        td = time_domain_stage(d.sys, c.st, c.st.td_keep_outputs ? (c.dir / (id + ".out")).string() : std::string());
+      } catch (const Error& e) {
+        td = StageResult{};
+        td.status = std::string("failed: ") + e.what();
+      }
+    }
+    finish_stage(p, key, td, id + " time domain", t1, n);
+  }
+  if (td.status.rfind("failed", 0) == 0) ++n.failed;
+}
+
+StageCounts run_design(const SweepContext& c, std::size_t i) {
+  StageCounts n;
+  const std::string id = design_id(i);
+  const DesignCase d = load_design(c.st, i);
+  StageResult lin;
+  if (c.st.linear) lin = design_linear(c, id, d, n);
+  if (c.st.time_domain) design_time_domain(c, id, d, lin, n);
+  return n;
+}
+
+/// Every design's stages from their files into `summary`; false (and a line saying so) while a
+/// design's file is still missing: the designs of other ranks are still running.
+bool collect_summary(const StudyDefinition& st, const fs::path& dir, int rank, SweepSummary& summary) {
+  const std::size_t nd = st.design_values.size();
+  std::vector<std::string>& stages = summary.stages;
   if (st.linear) stages.push_back("linear");
   if (st.time_domain) stages.push_back("time_domain");
-  SweepSummary summary;
-  summary.stages = stages;
   summary.results.assign(nd, std::vector<StageResult>(stages.size()));
   auto& all = summary.results;
   for (std::size_t i = 0; i < nd; ++i)
     for (std::size_t s = 0; s < stages.size(); ++s) {
-      char id[32];
-      std::snprintf(id, sizeof id, "d%04zu", i + 1);
-      std::ifstream f(dir / (std::string(id) + "_" + stages[s] + ".csv"));
+      const fs::path p = dir / (design_id(i) + "_" + stages[s] + ".csv");
+      std::ifstream f(p);
       std::string l1;
       if (!f || !std::getline(f, l1)) {
         std::printf("designs of other ranks are still running: rank %d leaves the summary to the last one\n", rank);
-        return 0;
+        return false;
       }
-      read_result(dir / (std::string(id) + "_" + stages[s] + ".csv"), l1.substr(6), all[i][s]);
+      read_result(p, l1.substr(6), all[i][s]);
     }
-  std::vector<std::string>& cols = summary.metrics;
   std::set<std::string> seen;
   for (std::size_t s = 0; s < stages.size(); ++s)
     for (std::size_t i = 0; i < nd; ++i)
       for (const auto& m : all[i][s].metrics)
         if (seen.insert(m.first).second) {
-          cols.push_back(m.first);
+          summary.metrics.push_back(m.first);
           summary.metric_stages.push_back(stages[s]);
         }
-  const fs::path sum = out / "summary.csv", tmp = out / ("summary.csv.tmp" + std::to_string(::getpid()));
+  return true;
+}
+
+/// OUTPUT/summary.csv, written whole then renamed; returns the count of failed design stages.
+int write_summary_csv(const fs::path& sum, const std::string& study_path, const StudyDefinition& st,
+                      const SweepSummary& summary) {
+  const fs::path tmp = sum.parent_path() / ("summary.csv.tmp" + std::to_string(::getpid()));
   int n_failed = 0;
   {
     std::ofstream f(tmp);
@@ -403,33 +399,118 @@ int cmd_sweep(const std::vector<std::string>& args) {
     f << "\n";
     f << "design,stage,status";
     for (const auto& p : st.parameters) f << ',' << clean(p.name);
-    for (const auto& c : cols) f << ',' << c;
+    for (const auto& c : summary.metrics) f << ',' << c;
     f << '\n';
-    for (std::size_t i = 0; i < nd; ++i)
-      for (std::size_t s = 0; s < stages.size(); ++s) {
-        const StageResult& r = all[i][s];
+    for (std::size_t i = 0; i < summary.results.size(); ++i)
+      for (std::size_t s = 0; s < summary.stages.size(); ++s) {
+        const StageResult& r = summary.results[i][s];
         if (r.status.rfind("failed", 0) == 0) ++n_failed;
-        f << i + 1 << ',' << stages[s] << ',' << clean(r.status);
+        f << i + 1 << ',' << summary.stages[s] << ',' << clean(r.status);
         for (const auto& v : st.design_values[i]) f << ',' << clean(v);
         std::map<std::string, double> m(r.metrics.begin(), r.metrics.end());
-        for (const auto& c : cols) f << ',' << (m.count(c) ? num(m[c]) : "");
+        for (const auto& c : summary.metrics) f << ',' << (m.count(c) ? num(m[c]) : "");
         f << '\n';
       }
   }
   fs::rename(tmp, sum);
-  std::printf("-> %s (%zu designs x %zu stage(s))\n", sum.string().c_str(), nd, stages.size());
+  return n_failed;
+}
+
+/// This process's share of the designs: design i is rank (i mod size)'s, for processes started by
+/// mpirun (OpenMPI, MPICH); all of them without.
+struct RankShare {
+  int rank = 0, size = 1;
+  std::vector<std::size_t> designs;
+};
+
+RankShare rank_share(std::size_t n_designs) {
+  RankShare r;
+  r.size = std::max(1, env_int("OMPI_COMM_WORLD_SIZE", "PMI_SIZE", 1));
+  r.rank = std::clamp(env_int("OMPI_COMM_WORLD_RANK", "PMI_RANK", 0), 0, r.size - 1);
+  for (std::size_t i = 0; i < n_designs; ++i)
+    if (static_cast<int>(i % static_cast<std::size_t>(r.size)) == r.rank) r.designs.push_back(i);
+  return r;
+}
+
+/// This process's thread budget: --threads, else the study's `threads:`, else OpenMP's default.
+int use_threads(int threads, const StudyDefinition& st) {
+  if (threads <= 0 && st.threads > 0) threads = st.threads;
+#ifdef _OPENMP
+  if (threads > 0) omp_set_num_threads(threads);
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+int run_sweep(const SweepArgs& a) {
+  const StudyDefinition st = read_study(a.study_path);  // `output: {hdf5: true}` checks that HDF5 is built in
+  const bool hdf5 = a.hdf5 || st.hdf5;
+  const fs::path out = a.out_override.empty() ? fs::path(st.output_dir) : fs::path(a.out_override);
+  const SweepContext c{st, out / "designs",
+                       "td t_end=" + num(st.td_t_end_s) + " start=" + num(st.td_start_s) + " ch=" +
+                           [&] { std::string s; for (const auto& ch : st.td_channels) s += ch + ";"; return s; }(),
+                       [&] { std::string s; for (const auto& f : st.filters) s += f.text + ";"; return s; }()};
+  fs::create_directories(c.dir);
+  const std::size_t nd = st.design_values.size();
+  // Ranks work on their own files; the last to finish writes the summary.
+  const RankShare share = rank_share(nd);
+  const int used_threads = use_threads(a.threads, st);
+  std::printf("fowtsim sweep: %s: %zu designs (%s%s), rank %d of %d: %zu of them, %d thread(s)\n", a.study_path.c_str(),
+              nd, st.linear ? "linear" : "", st.time_domain ? (st.linear ? " + time domain" : "time domain") : "",
+              share.rank, share.size, share.designs.size(), used_threads);
+  std::fflush(stdout);
+  const auto t0 = std::chrono::steady_clock::now();
+  int computed = 0, reused = 0, failed = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : computed, reused, failed)
+  for (std::size_t k = 0; k < share.designs.size(); ++k) {
+    const StageCounts n = run_design(c, share.designs[k]);
+    computed += n.computed;
+    reused += n.reused;
+    failed += n.failed;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("rank %d: %d stage(s) computed, %d reused, in %.2f s wall\n", share.rank, computed, reused, wall);
+  SweepSummary summary;
+  if (!collect_summary(st, c.dir, share.rank, summary)) return 0;
+  const fs::path sum = out / "summary.csv";
+  const int n_failed = write_summary_csv(sum, a.study_path, st, summary);
+  std::printf("-> %s (%zu designs x %zu stage(s))\n", sum.string().c_str(), nd, summary.stages.size());
   if (hdf5) {  // the same table, typed columns (docs/sweep.md)
     const fs::path h5 = out / "summary.h5";
     write_summary_hdf5(h5.string(), st, summary);
     std::printf("-> %s\n", h5.string().c_str());
   }
   if (n_failed > 0) std::fprintf(stderr, "fowtsim sweep: warning: %d design stage(s) failed (their rows say why)\n", n_failed);
-  if (plot && st.parameters.size() <= 2) {
+  if (a.plot && st.parameters.size() <= 2) {
     const std::string png = (out / "summary.png").string();
     run_plot_script("sweep", {"sweep", "--out", png, sum.string()}, {sum});
     std::printf("-> %s\n", png.c_str());
   }
   return 0;
+}
+
+}  // namespace
+
+Action add_sweep(CLI::App& cli) {
+  CLI::App* cmd = cli.add_subcommand(
+      "sweep", "design study: linear screening and time-domain stages over designs, in parallel, resumable (docs/sweep.md)");
+  auto a = std::make_shared<SweepArgs>();
+  add_input_file(*cmd, a->study_path, "STUDY.yaml", "the study file: base case, parameters, stages (docs/sweep.md)");
+  cmd->add_option("-o,--output", a->out_override,
+                  "output folder for summary.csv and designs/ (a file per design and stage), created if missing; "
+                  "instead of the study's `output:` (default: <study>_sweep in the current folder)")
+      ->type_name("DIR");
+  add_threads(*cmd, a->threads,
+              "designs run at once in this process, one thread each (default: the study's `threads:`, else "
+              "every core or OMP_NUM_THREADS); processes started by mpirun share the designs by rank");
+  add_plot(*cmd, a->plot, "the summary into OUTPUT/summary.png (studies of one or two parameters)");
+  cmd->add_flag("--hdf5", a->hdf5, "also OUTPUT/summary.h5, the same table for h5py/pandas (docs/sweep.md)");
+  return [a] {
+    if (a->hdf5 && !io::hdf5_available())
+      throw InputError("sweep: --hdf5: this fowtsim was built without HDF5 (install libhdf5-dev, re-run cmake and rebuild)");
+    return run_sweep(*a);
+  };
 }
 
 }  // namespace fowt::apps

@@ -1,21 +1,29 @@
 #pragma once
-/// \file The CLI's commands; each returns the process exit status or throws fowt::Error.
-#include <string>
-#include <vector>
+/// \file The CLI's subcommands. Each add_<name> registers its subcommand, with its options and
+/// their help, on the `fowtsim` CLI11 app (apps/main.cpp) and returns its action: run once the
+/// command line is parsed into the options, it returns the process exit status or throws
+/// fowt::Error (InputError: 2, NumericalError: 3).
+#include <functional>
+
+namespace CLI {
+class App;
+}
 
 namespace fowt::apps {
 
-int cmd_run(const std::vector<std::string>& args);
-int cmd_check(const std::vector<std::string>& args);
-int cmd_mooring(const std::vector<std::string>& args);
-int cmd_modes(const std::vector<std::string>& args);
-int cmd_linear(const std::vector<std::string>& args);
-int cmd_curve(const std::vector<std::string>& args);
-int cmd_stability(const std::vector<std::string>& args);
-int cmd_sweep(const std::vector<std::string>& args);
+using Action = std::function<int()>;
+
+Action add_run(CLI::App& cli);
+Action add_check(CLI::App& cli);
+Action add_mooring(CLI::App& cli);
+Action add_modes(CLI::App& cli);
+Action add_linear(CLI::App& cli);
+Action add_curve(CLI::App& cli);
+Action add_stability(CLI::App& cli);
+Action add_sweep(CLI::App& cli);
 // Post-processing of a .out time series (apps/cmd_post.cpp, docs/postprocessing.md).
-int cmd_stats(const std::vector<std::string>& args);
-int cmd_psd(const std::vector<std::string>& args);
-int cmd_rao(const std::vector<std::string>& args);
+Action add_stats(CLI::App& cli);
+Action add_psd(CLI::App& cli);
+Action add_rao(CLI::App& cli);
 
 }  // namespace fowt::apps

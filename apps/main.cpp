@@ -1,83 +1,146 @@
-// fowtsim command-line interface. Exit status: 0 success, 2 bad input, 3 numerical failure,
-// 1 anything else (a bug: please report it).
+// fowtsim command-line interface: one CLI11 app, a subcommand per apps/cmd_*.cpp. Exit status:
+// 0 success, 2 bad input, 3 numerical failure, 1 anything else (a bug: please report it).
+#include <algorithm>
+#include <cctype>
+#include <memory>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "apps/commands.hpp"
-#include "core/error.hpp"
+#include <CLI/CLI.hpp>
 
+#include "apps/commands.hpp"
+#include "apps/help_formatter.hpp"
+#include "core/error.hpp"
+#include "core/suggest.hpp"
+
+namespace fowt::apps {
 namespace {
 
-void usage(std::FILE* f) {
-  std::fprintf(f,
-               "fowtsim %s - floating offshore wind turbine and semi-submersible simulator\n"
-               "\n"
-               "usage:\n"
-               "  fowtsim run CASE.yaml [-o DIR] [--quiet] [--set KEY.PATH=VALUE ...]\n"
-               "                                             time-domain simulation -> DIR/<case>.out; --set changes\n"
-               "                                             one value of the case (simulation.t_end=100), repeatable\n"
-               "  fowtsim check CASE.yaml [--set ...]        validate a case file, simulate nothing\n"
-               "  fowtsim mooring CASE.yaml [-o DIR] [--range M] [--n N]\n"
-               "                                             mooring alone: restoring force and tensions vs offset,\n"
-               "                                             6x6 stiffness, line shapes -> DIR/<case>_mooring_*.csv\n"
-               "  fowtsim modes CASE.yaml [-o DIR]           natural frequencies and mode shapes: tower on a fixed base,\n"
-               "                                             whole system linearised in still water -> DIR/<case>_*modes.csv\n"
-               "  fowtsim linear CASE.yaml [-o DIR] [--plot] [--compare RAO.csv]\n"
-               "                                             equilibrium, linearisation, damped modes, RAOs in every\n"
-               "                                             heading, response spectra -> DIR/<case>_linear_*.csv (docs/linear.md)\n"
-               "  fowtsim stability CASE.yaml [-o DIR] [--plot]  intact and damaged static stability: equilibrium, GZ curves,\n"
-               "                                             wind heeling, downflooding, area ratio -> DIR/<case>_stability*.csv\n"
-               "  fowtsim sweep STUDY.yaml [-o DIR] [--threads N] [--plot] [--hdf5]\n"
-               "                                             design study: a base case, parameters, linear screening\n"
-               "                                             and time-domain stages, in parallel, resumable -> OUTPUT/summary.csv\n"
-               "                                             (--hdf5: also OUTPUT/summary.h5, the same table for h5py/pandas)\n"
-               "  fowtsim curve CASE.yaml [--wind 3:25:1]    steady power, thrust, rotor speed, pitch vs wind -> DIR/<case>_curve.csv\n"
-               "  fowtsim curve CASE.yaml --map --rpm RPM [--tsr 2:16:0.5] [--pitch -2:30:2]\n"
-               "                                             rotor Cp, Ct over TSR and pitch -> DIR/<case>_aeromap.csv\n"
-               "  fowtsim stats RUN.out [--start T] [--end T] [-c CH,..] [-o FILE.csv] [--exceedance [--duration S]] [--plot]\n"
-               "  fowtsim psd RUN.out [-c CH,..] [--segment S] [--start T] [--end T] [-o DIR] [--plot]\n"
-               "  fowtsim rao RUN.out [--wave CH] [-c CH,..] [--band F1:F2] [--segment S] [--start T] [--end T] [-o DIR] [--plot]\n"
-               "                                             statistics, Welch PSDs, RAOs of a .out (ours or OpenFAST's)\n"
-               "                                             -> CSV (and PNG); see docs/postprocessing.md\n"
-               "  fowtsim --version | --help\n"
-               "\n"
-               "Exit status: 0 success, 2 bad input, 3 numerical failure (rows so far kept), 1 internal error.\n"
-               "Case format and channels: docs/case_format.md, docs/channels.md.\n",
-               FOWT_VERSION);
+const char* const kFooter =
+    "Run `fowtsim COMMAND --help` for a command's options; `-o/--output` is an output folder everywhere\n"
+    "except `stats -o FILE.csv`.\n"
+    "Exit status: 0 success, 2 bad input, 3 numerical failure (rows so far kept), 1 internal error.\n"
+    "Case format and channels: docs/case_format.md, docs/channels.md; post-processing: docs/postprocessing.md.";
+
+/// The subcommands in the order of the help, each with its action.
+std::vector<std::pair<CLI::App*, Action>> add_commands(CLI::App& app) {
+  std::vector<std::pair<CLI::App*, Action>> cmds;
+  for (Action (*add)(CLI::App&) : {add_run, add_check, add_mooring, add_modes, add_linear, add_stability, add_sweep,
+                                   add_curve, add_stats, add_psd, add_rao}) {
+    Action a = add(app);
+    cmds.emplace_back(app.get_subcommands({}).back(), std::move(a));
+  }
+  for (auto& c : cmds) {
+    // Words no option takes are kept (not a CLI11 error) so that unknown_argument() can name the
+    // closest option and the meaning of a stray word.
+    c.first->allow_extras();
+    c.first->footer("Exit status: 0 success, 2 bad input, 3 numerical failure, 1 internal error.");
+  }
+  return cmds;
+}
+
+std::vector<std::string> option_names(const CLI::App& cmd) {
+  std::vector<std::string> names;
+  for (const CLI::Option* o : cmd.get_options()) {
+    for (const auto& n : o->get_lnames()) names.push_back("--" + n);
+    for (const auto& n : o->get_snames()) names.push_back("-" + n);
+  }
+  return names;
+}
+
+std::string positional_name(const CLI::App& cmd) {
+  for (const CLI::Option* o : cmd.get_options())
+    if (o->get_positional()) return o->get_name();
+  return "";
+}
+
+/// The first word `cmd` left over ("" if none), as a message: an unknown option with the closest
+/// valid one, else an unknown command (top level) or a second input file.
+std::string unknown_argument(const CLI::App& cmd, bool top) {
+  const std::vector<std::string> rest = cmd.remaining();
+  const std::string who = top ? "fowtsim" : cmd.get_name();
+  const std::string help = top ? "fowtsim --help" : "fowtsim " + cmd.get_name() + " --help";
+  for (const std::string& w : rest) {
+    if (w.size() < 2 || w[0] != '-') continue;
+    const std::string opt = w.substr(0, w.find('='));
+    const std::vector<std::string> names = option_names(cmd);
+    std::string best = opt.size() > 2 ? closest(opt, names) : "";
+    // A short option: one letter for another is no hint (-V is not -h), a change of case is (-O: -o).
+    for (const std::string& n : names)
+      if (opt.size() == 2 && n.size() == 2 && n != opt && std::tolower(n[1]) == std::tolower(opt[1])) best = n;
+    return who + ": unknown option '" + opt + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?") + " (" +
+           help + " lists the options)";
+  }
+  if (rest.empty()) return "";
+  if (top) {
+    std::vector<std::string> names;
+    for (const CLI::App* s : cmd.get_subcommands({})) names.push_back(s->get_name());
+    const std::string best = closest(rest[0], names);
+    return "fowtsim: unknown command '" + rest[0] + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?") +
+           " (fowtsim --help lists the commands)";
+  }
+  return who + ": one " + positional_name(cmd) + " expected, got also '" + rest[0] + "'";
+}
+
+/// The message of a command line CLI11 rejected, or of words left over after it: for the
+/// subcommand given if any; an unknown option first, as it likely explains the rest.
+std::string parse_problem(const CLI::App& app, const CLI::ParseError* e) {
+  const std::vector<CLI::App*> sub = app.get_subcommands();
+  for (const CLI::App* c : sub) {
+    const std::string u = unknown_argument(*c, false);
+    if (!u.empty()) return u;
+  }
+  const std::string u = unknown_argument(app, true);
+  if (!u.empty()) return u;
+  if (!e) return "";
+  const std::string who = sub.empty() ? "fowtsim" : sub[0]->get_name();
+  return who + ": " + e->what() + " (fowtsim" + (sub.empty() ? "" : " " + who) + " --help lists the options)";
+}
+
+int run_command_line(std::vector<std::string> args) {
+  CLI::App app("fowtsim " FOWT_VERSION " - floating offshore wind turbine and semi-submersible simulator", "fowtsim");
+  app.formatter(std::make_shared<HelpFormatter>());  // before the subcommands: they take the app's
+  app.set_version_flag("-V,--version", "fowtsim " FOWT_VERSION);
+  app.require_subcommand(0, 1);  // one command; its arguments may be named like another one
+  app.allow_extras();
+  const auto cmds = add_commands(app);
+  app.footer(kFooter);
+  if (args.empty()) {
+    std::fputs(app.help().c_str(), stderr);
+    return 2;
+  }
+  if (args[0] == "help") {  // `fowtsim help [COMMAND]`, as --help
+    args[0] = "--help";
+    if (args.size() > 1) std::swap(args[0], args[1]);
+  }
+  std::reverse(args.begin(), args.end());  // CLI11 takes the words last first
+  try {
+    app.parse(args);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);  // the subcommand's, if one was given
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    std::printf("fowtsim %s\n", FOWT_VERSION);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    throw InputError(parse_problem(app, &e));
+  }
+  if (const std::string p = parse_problem(app, nullptr); !p.empty()) throw InputError(p);
+  for (const auto& [cmd, action] : cmds)
+    if (cmd->parsed()) return action();
+  std::fputs(app.help().c_str(), stderr);  // options only, no command
+  return 2;
 }
 
 }  // namespace
+}  // namespace fowt::apps
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
   try {
-    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-      usage(args.empty() ? stderr : stdout);
-      return args.empty() ? 2 : 0;
-    }
-    if (args[0] == "--version") {
-      std::printf("fowtsim %s\n", FOWT_VERSION);
-      return 0;
-    }
-    const std::string cmd = args[0];
-    args.erase(args.begin());
-    if (cmd == "run") return fowt::apps::cmd_run(args);
-    if (cmd == "check") return fowt::apps::cmd_check(args);
-    if (cmd == "mooring") return fowt::apps::cmd_mooring(args);
-    if (cmd == "modes") return fowt::apps::cmd_modes(args);
-    if (cmd == "linear") return fowt::apps::cmd_linear(args);
-    if (cmd == "curve") return fowt::apps::cmd_curve(args);
-    if (cmd == "stability") return fowt::apps::cmd_stability(args);
-    if (cmd == "sweep") return fowt::apps::cmd_sweep(args);
-    if (cmd == "stats") return fowt::apps::cmd_stats(args);
-    if (cmd == "psd") return fowt::apps::cmd_psd(args);
-    if (cmd == "rao") return fowt::apps::cmd_rao(args);
-    std::fprintf(stderr, "fowtsim: unknown command '%s'\n\n", cmd.c_str());
-    usage(stderr);
-    return 2;
+    return fowt::apps::run_command_line(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const fowt::InputError& e) {
     std::fprintf(stderr, "fowtsim: input error:\n%s\n", e.what());
     return 2;

@@ -21,6 +21,13 @@ inline int run_cli(const std::string& args, const std::string& env = "", const s
   return std::system(cmd.c_str());
 }
 
+/// Runs `fowtsim ARGS` with its standard output to `out` and its standard error to `err`; returns
+/// std::system's status.
+inline int run_cli_split(const std::string& args, const std::string& out, const std::string& err) {
+  const std::string cmd = std::string(FOWT_CLI) + " " + args + " > " + out + " 2> " + err;
+  return std::system(cmd.c_str());
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream f(p);
   std::stringstream ss;
