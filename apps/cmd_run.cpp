@@ -1,4 +1,4 @@
-// fowtsim run CASE.yaml [-o DIR] [-q] [--set KEY.PATH=VALUE ...]: the time-domain
+// fowtsim run CASE.yaml [-o DIR] [-q] [--set KEY.PATH=VALUE ...] [--threads N]: the time-domain
 // simulation of a case -> DIR/<case>.out, <case>.sum.txt (and <case>.events.csv);
 // fowtsim check CASE.yaml [--set ...]: the same case read and its system built, nothing simulated.
 #include <unistd.h>
@@ -13,6 +13,7 @@
 
 #include "apps/cli_options.hpp"
 #include "apps/commands.hpp"
+#include "apps/thread_budget.hpp"
 #include "core/error.hpp"
 #include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
@@ -29,6 +30,7 @@ struct RunArgs {
   std::string out_dir = ".";
   bool quiet = false;
   std::vector<std::string> overrides;  ///< --set key.path=VALUE
+  int threads = 0;                     ///< --threads; 0: default_threads()
 };
 
 /// The options `run` and `check` share (`check` takes `run`'s command line, writes nothing).
@@ -57,7 +59,9 @@ void progress_bar(double f) {
 
 int run_case(const RunArgs& a) {
   const io::LoadedCase c = io::load_case(a.case_path, a.overrides);
-  analysis::Simulation sim(c.system);
+  coupling::SystemDefinition sys = c.system;
+  sys.sim.threads = a.threads > 0 ? a.threads : default_threads();
+  analysis::Simulation sim(sys);
   std::error_code ec;
   fs::create_directories(a.out_dir, ec);
   if (ec) throw InputError("run: cannot create output directory " + a.out_dir + ": " + ec.message());
@@ -116,7 +120,9 @@ Action add_check(CLI::App& cli) {
   const auto a = add_run_options(*cmd, true);
   return [a] {
     const io::LoadedCase c = io::load_case(a->case_path, a->overrides);
-    analysis::Simulation sim(c.system);
+    coupling::SystemDefinition sys = c.system;
+    sys.sim.threads = default_threads();  // the wave-kinematics cache is built as for a run
+    analysis::Simulation sim(sys);
     std::printf("%s: valid (%zu hull members, %zu output channels)\n", a->case_path.c_str(),
                 c.system.hull.members.size(), sim.channels().size());
     return 0;
@@ -126,6 +132,9 @@ Action add_check(CLI::App& cli) {
 Action add_run(CLI::App& cli) {
   CLI::App* cmd = cli.add_subcommand("run", "time-domain simulation -> DIR/<case>.out (OpenFAST-style text)");
   const auto a = add_run_options(*cmd, false);
+  add_threads(*cmd, a->threads,
+              "threads for the setup of the wave kinematics (default: every core, or OMP_NUM_THREADS); the "
+              "results do not depend on it");
   return [a] { return run_case(*a); };
 }
 

@@ -111,6 +111,7 @@ StageResult time_domain_stage(coupling::SystemDefinition sys, const StudyDefinit
     for (const auto& c : st.td_channels)
       if (c != "Time" && !(regular && c == "Wave1Elev")) sys.out.channels.push_back(c);
   }
+  sys.sim.threads = 1;  // the sweep's threads run designs; one design, one thread
   analysis::Simulation sim(sys);
   MemorySink out;
   sim.run(out);

@@ -45,7 +45,7 @@ struct Subcommand {
 
 // Every option of every subcommand, with the spelling the hand-written parsers accepted.
 const std::vector<Subcommand> kSubcommands = {
-    {"run", {"CASE.yaml", "-o,--output DIR", "--set KEY.PATH=VALUE", "-q,--quiet"}},
+    {"run", {"CASE.yaml", "-o,--output DIR", "--set KEY.PATH=VALUE", "-q,--quiet", "--threads N"}},
     {"check", {"CASE.yaml", "-o,--output DIR", "--set KEY.PATH=VALUE", "-q,--quiet"}},
     {"mooring", {"CASE.yaml", "-o,--output DIR", "--range M", "--n N"}},
     {"modes", {"CASE.yaml", "-o,--output DIR"}},
@@ -138,6 +138,7 @@ TEST(CommandLine, UnknownOptionSuggestsTheClosest) {
     std::string args, suggestion;
   } cases[] = {
       {"run " + kase + " --quit -o " + (scratch() / "never").string(), "--quiet"},
+      {"run " + kase + " --thread 2", "--threads"},
       {"check " + kase + " --sett simulation.t_end=1", "--set"},
       {"mooring " + kase + " --rang 5", "--range"},
       {"linear " + kase + " --compar x.csv", "--compare"},
@@ -173,11 +174,22 @@ TEST(CommandLine, UnknownCommandSuggestsTheClosest) {
 TEST(CommandLine, BadValuesExitTwo) {
   const std::string kase = std::string(FOWT_SOURCE_DIR) + "/cases/oc4/free_decay_heave.yaml";
   for (const std::string& args : std::vector<std::string>{
-           "run", "run " + kase + " -o", "run " + kase + " second.yaml", "mooring " + kase + " --range -1",
-           "mooring " + kase + " --n 3.5", "stats run.out --start later", "rao run.out --band 0.2", "sweep",
-           "curve " + kase + " --rpm fast"}) {
+           "run", "run " + kase + " -o", "run " + kase + " --threads 0", "run " + kase + " --threads two",
+           "run " + kase + " second.yaml", "mooring " + kase + " --range -1", "mooring " + kase + " --n 3.5",
+           "stats run.out --start later", "rao run.out --band 0.2", "sweep", "curve " + kase + " --rpm fast"}) {
     const Output o = run(args);
     EXPECT_EQ(o.status, 2) << args << "\n" << o.err;
     EXPECT_NE(o.err.find("input error"), std::string::npos) << args << "\n" << o.err;
   }
+}
+
+// run --threads: the budget of the wave-kinematics set-up, not a result.
+TEST(CommandLine, RunThreadsDoNotChangeTheOutput) {
+  const std::string kase = std::string(FOWT_SOURCE_DIR) + "/cases/oc4/irregular_jonswap.yaml --set simulation.t_end=10 -q";
+  const fs::path a = scratch() / "threads1", b = scratch() / "threads2";
+  ASSERT_EQ(run_cli("run " + kase + " --threads 1 -o " + a.string()), 0);
+  ASSERT_EQ(run_cli("run " + kase + " --threads 2 -o " + b.string()), 0);
+  const std::string one = slurp(a / "irregular_jonswap.out");
+  EXPECT_FALSE(one.empty());
+  EXPECT_EQ(one, slurp(b / "irregular_jonswap.out"));
 }
