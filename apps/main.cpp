@@ -104,6 +104,9 @@ int run_command_line(std::vector<std::string> args) {
   CLI::App app("fowtsim " FOWT_VERSION " - floating offshore wind turbine and semi-submersible simulator", "fowtsim");
   app.formatter(std::make_shared<HelpFormatter>());  // before the subcommands: they take the app's
   app.set_version_flag("-V,--version", "fowtsim " FOWT_VERSION);
+  // An option given twice: the last wins, as with the hand-written parsers (repeatable options,
+  // --set and -c, keep every value).
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.require_subcommand(0, 1);  // one command; its arguments may be named like another one
   app.allow_extras();
   const auto cmds = add_commands(app);

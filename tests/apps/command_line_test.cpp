@@ -193,3 +193,13 @@ TEST(CommandLine, RunThreadsDoNotChangeTheOutput) {
   EXPECT_FALSE(one.empty());
   EXPECT_EQ(one, slurp(b / "irregular_jonswap.out"));
 }
+
+// An option given twice: the last one wins, as with the hand-written parsers; --set and -c keep all.
+TEST(CommandLine, RepeatedOptionLastWins) {
+  const std::string kase = std::string(FOWT_SOURCE_DIR) + "/cases/oc4/free_decay_surge.yaml";
+  const fs::path a = scratch() / "first", b = scratch() / "last";
+  ASSERT_EQ(run("mooring " + kase + " -o " + a.string() + " --n 3 -o " + b.string() + " --n 5").status, 0);
+  EXPECT_FALSE(fs::exists(a));
+  const fowt::test::CsvTable t = fowt::test::read_csv_table(b / "free_decay_surge_mooring_offsets.csv");
+  EXPECT_EQ(t.rows.size(), 3u * 5u);  // surge, sway, heave x 5 offsets
+}
