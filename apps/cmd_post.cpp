@@ -72,15 +72,16 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-/// RUN.out and the options every post-processing command takes: the time window and the channels.
-std::shared_ptr<PostArgs> add_post_options(CLI::App& cmd) {
+/// RUN.out and the options every post-processing command takes: the time window and the channels
+/// (`default_channels`: which ones without -c, for the help).
+std::shared_ptr<PostArgs> add_post_options(CLI::App& cmd, const std::string& default_channels) {
   auto a = std::make_shared<PostArgs>();
   a->cmd = cmd.get_name();
   add_input_file(cmd, a->run_path, "RUN.out", "an OpenFAST-style text time series (ours or OpenFAST's)");
   add_number(cmd, "--start", a->window.t_start_s, "T", "leave out the samples before T [s] (default: the first)");
   add_number(cmd, "--end", a->window.t_end_s, "T", "leave out the samples after T [s] (default: the last)");
   add_repeatable(cmd, "-c,--channels", a->channels, "CH,..",
-                 "channels, comma-separated, names case-insensitive; repeatable (default: every one but Time)");
+                 "channels, comma-separated, names case-insensitive; repeatable (default: " + default_channels + ")");
   return a;
 }
 
@@ -429,7 +430,7 @@ int run_rao(const PostArgs& a) {
 
 Action add_stats(CLI::App& cli) {
   CLI::App* cmd = cli.add_subcommand("stats", "statistics of the channels of a .out (docs/postprocessing.md)");
-  const auto a = add_post_options(*cmd);
+  const auto a = add_post_options(*cmd, "every one but Time");
   cmd->add_option("-o,--output", a->output,
                   "unlike the other commands a FILE, not a folder: the statistics table (default: stdout); "
                   "the exceedance table and plots go beside it as <stem>_exceedance.csv, ... (<stem>: FILE "
@@ -456,7 +457,7 @@ Action add_stats(CLI::App& cli) {
 
 Action add_psd(CLI::App& cli) {
   CLI::App* cmd = cli.add_subcommand("psd", "Welch power spectral densities of the channels of a .out -> DIR/<run>_psd.csv");
-  const auto a = add_post_options(*cmd);
+  const auto a = add_post_options(*cmd, "every one but Time");
   add_output_dir(*cmd, a->output, "<run>_psd.csv (and <run>_psd.png)");
   add_segment(*cmd, a);
   add_plot(*cmd, a->plot, "the spectra into <run>_psd.png");
@@ -469,7 +470,7 @@ Action add_psd(CLI::App& cli) {
 Action add_rao(CLI::App& cli) {
   CLI::App* cmd = cli.add_subcommand(
       "rao", "RAOs (transfer functions from the wave elevation) of the channels of a .out -> DIR/<run>_rao.csv");
-  const auto a = add_post_options(*cmd);
+  const auto a = add_post_options(*cmd, "those of PtfmSurge .. PtfmYaw in the file");
   add_output_dir(*cmd, a->output, "<run>_rao.csv (and <run>_rao.png)");
   cmd->add_option("--wave", a->wave, "the input channel, the wave elevation (default Wave1Elev)")->type_name("CH");
   cmd->add_option_function<std::string>(

@@ -70,7 +70,7 @@ std::string unknown_argument(const CLI::App& cmd, bool top) {
     std::string best = opt.size() > 2 ? closest(opt, names) : "";
     // A short option: one letter for another is no hint (-V is not -h), a change of case is (-O: -o).
     for (const std::string& n : names)
-      if (opt.size() == 2 && n.size() == 2 && n != opt && std::tolower(n[1]) == std::tolower(opt[1])) best = n;
+      if (opt.size() == 2 && n.size() == 2 && n != opt && std::tolower(static_cast<unsigned char>(n[1])) == std::tolower(static_cast<unsigned char>(opt[1]))) best = n;
     return who + ": unknown option '" + opt + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?") + " (" +
            help + " lists the options)";
   }
