@@ -71,8 +71,12 @@ if(FOWT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Where the shared reference data lives (tests read reference files from it).
-set(FOWT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "shared/reference folder")
+# The third-party reference data the tests, the benchmarks and some cases read (data/README.md: what
+# each file is, its source and licence). Inside the repository, not configurable: a clone with nothing
+# beside it builds and passes its tests (Repository.SelfContained checks that no file names a path
+# outside). The C++ sources see it as FOWT_REFERENCE_DIR (tests/CMakeLists.txt, bench/CMakeLists.txt).
+set(FOWT_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
+unset(FOWT_REFERENCE_DIR CACHE)  # the former cache entry, which pointed outside the repository
 add_compile_definitions(FOWT_VERSION="${PROJECT_VERSION}")
 
 # Layers (an arrow points from a user to what it uses; tests/layering.cmake checks the includes):

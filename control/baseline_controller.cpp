@@ -23,7 +23,7 @@ BaselineControllerParams BaselineControllerParams::nrel5mw_land() { return Basel
 
 BaselineControllerParams BaselineControllerParams::nrel5mw_oc3_floating() {
   BaselineControllerParams p;
-  p.kp_s = 0.006275604;  // shared/reference/README.md, Controller table
+  p.kp_s = 0.006275604;  // data/nrel5mw/README.md, Controller table
   p.ki = 0.0008965149;
   p.region3_mode = Region3Mode::constant_torque;
   p.region3_torque_Nm = p.rated_power_W / p.pitch_reference_speed_rads;  // 43,093.55 N m
@@ -76,7 +76,7 @@ BaselineControllerParams BaselineControllerParams::dtu10mw_land() {
 BaselineControllerParams BaselineControllerParams::dtu10mw_nautilus_floating() {
   // The land preset's torque law, with the floating tune of the DTU Wind Energy controller for the
   // DTU 10 MW on the NAUTILUS-10 semi (TECNALIA; LIFES50+ D4.2 Table 23; the FAST deck's
-  // 3_operational1/Control/controller_input.dat, shared/reference/dtu10mw/platform/): pitch PI
+  // 3_operational1/Control/controller_input.dat, data/dtu10mw/platform/): pitch PI
   // Kp 0.208004 rad/(rad/s), Ki 0.041415 rad/rad on the rotor speed (on the HSS: / N), quadratic
   // schedule KK1 5.498310 deg, KK2 386.005941 deg^2, constant torque above rated ("Generator control
   // switch 2"), speed filter 0.4 Hz (first order here; the deck's is second order, damping 0.7).

@@ -4,7 +4,7 @@
 /// a 5-MW Reference Wind Turbine for Offshore System Development", NREL/TP-500-38060, ch. 7, and
 /// its floating variant with detuned pitch gains and constant region-3 torque (Jonkman 2010,
 /// NREL/TP-500-47535, OC3-Hywind; the controller of the OC4 DeepCwind semi r-test case, see
-/// shared/reference/README.md "Controller (no DISCON.IN)").
+/// data/nrel5mw/README.md "Controller (no DISCON.IN)").
 ///
 /// One sample at time t, dt = t - t_prev (the logic of the DISCON source described in ch. 7):
 ///  1. generator-speed filter: w_f = (1 - a) w + a w_f, a = exp(-dt omega_c);
@@ -112,7 +112,7 @@ struct BaselineControllerParams {
 
   /// Land-based NREL 5 MW (Jonkman 2009 ch. 7): constant power in region 3.
   static BaselineControllerParams nrel5mw_land();
-  /// Floating variant (OC3-Hywind, used by OC4; shared/reference/README.md): KP 0.006275604 s,
+  /// Floating variant (OC3-Hywind, used by OC4; data/nrel5mw/README.md): KP 0.006275604 s,
   /// KI 0.0008965149, constant torque 5,296,610 W / 122.9096 rad/s = 43,093.55 N m in region 3.
   static BaselineControllerParams nrel5mw_oc3_floating();
   /// DTU 10 MW RWT on land (values and sources in the .cpp and turbines/dtu10mw/README.md): torque
@@ -123,7 +123,7 @@ struct BaselineControllerParams {
   static BaselineControllerParams dtu10mw_land();
   /// DTU 10 MW floating (turbines/dtu10mw/README.md): `dtu10mw_land`'s torque law, the pitch PI,
   /// gain schedule, speed filter and constant region-3 torque of the DTU Wind Energy controller's
-  /// tune for the NAUTILUS-10 semi (LIFES50+; shared/reference/dtu10mw/platform/README.md).
+  /// tune for the NAUTILUS-10 semi (LIFES50+; data/dtu10mw/README.md).
   static BaselineControllerParams dtu10mw_nautilus_floating();
 
   /// Adds one message per bad field to `errs`, each naming `where`.field.

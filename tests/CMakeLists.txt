@@ -27,7 +27,7 @@ foreach(m core hydro structure mooring aero control post coupling analysis io ap
     target_link_libraries(tests_${m} PRIVATE ${FOWT_TEST_LIBS_${m}} GTest::gtest GTest::gtest_main)
     target_include_directories(tests_${m} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(tests_${m} PRIVATE
-      FOWT_REFERENCE_DIR="${FOWT_REFERENCE_DIR}"
+      FOWT_REFERENCE_DIR="${FOWT_DATA_DIR}"
       FOWT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       FOWT_CLI="$<TARGET_FILE:fowtsim>")
     add_dependencies(tests_${m} fowtsim)

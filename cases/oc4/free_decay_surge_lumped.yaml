@@ -1,7 +1,7 @@
 fowtsim: 1
 title: OC4 DeepCwind semi, free decay in surge with lumped-mass mooring lines
 # Same as free_decay_surge.yaml with the three chains as lumped-mass dynamic lines (20 segments
-# each, MoorDyn-style: shared/reference/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat,
+# each, MoorDyn-style: data/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat,
 # Cd 2.0 / Ca 0.8 normal, 0.4 / 0.25 axial, seabed 3e6 Pa/m, 3e5 Pa s/m, BA/-zeta = -1).
 # What to look at: PtfmSurge against free_decay_surge.yaml (line drag adds damping; the period is
 # nearly the same), FAIRTEN1..3 (dynamic tension above the quasi-static one).

@@ -1,7 +1,7 @@
 fowtsim: 1
 title: OC4 DeepCwind semi (flexible tower, parked rigid RNA), JONSWAP Hs 6 m Tp 10 s, 1 h, with the second-order slow drift of the WAMIT QTF
 # irregular_jonswap.yaml with the mean-drift coefficients of the OC4 WAMIT model
-# (shared/reference/oc4semi/HydroData/marin_semi.12d, ULEN 1 m, heading 0 only: the sea travels
+# (data/oc4semi/HydroData/marin_semi.12d, ULEN 1 m, heading 0 only: the sea travels
 # along +x) and Newman's approximation for the slowly varying part (docs/case_format.md,
 # platform.wave_drift). What to look at: PtfmSurge's mean and its low-frequency content (the surge
 # mode at 113 s) against irregular_jonswap.yaml without the drift; HydroDriftFxi (mean and slow
@@ -14,7 +14,7 @@ environment:
   waves:
     - {type: jonswap, hs: 6.0, tp: 10.0, direction_deg: 0, cutoff_hz: [0.03, 0.35]}
   wave_repeat_period: 3600
-platform: {file: oc4_platform.yaml, wave_drift: {qtf: ../../../shared/reference/oc4semi/HydroData/marin_semi.12d, ulen: 1}}
+platform: {file: oc4_platform.yaml, wave_drift: {qtf: ../../data/oc4semi/HydroData/marin_semi.12d, ulen: 1}}
 tower: ../../turbines/nrel5mw/tower_oc4.yaml
 mooring: oc4_mooring.yaml
 simulation:

@@ -1,5 +1,5 @@
 # OC4 DeepCwind mooring: three catenary chains 120 deg apart, quasi-static.
-# Source: shared/reference/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_MAP.dat and _MoorDyn.dat
+# Source: data/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_MAP.dat and _MoorDyn.dat
 # (positions, 835.35 m unstretched, D 0.0766 m, 113.35 kg/m in air, EA 7.536e8 N); seabed friction
 # 1.0 (MAP deck, CB). Zero-offset stiffness from this model: K11 = 7.07e4 N/m, K33 = 1.91e4 N/m,
 # K55 = 8.74e7 N m/rad (DEFINITION.md: 7.08e4, 1.91e4, 8.73e7).

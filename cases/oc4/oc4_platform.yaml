@@ -4,13 +4,13 @@
 #
 # Sources
 #  [R14] Robertson et al. 2014, Definition of the Semisubmersible Floating System for Phase II of
-#        OC4, NREL/TP-5000-60601 (numbers collected in shared/reference/oc4semi/DEFINITION.md).
-#  [HD]  shared/reference/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat (joints, members,
+#        OC4, NREL/TP-5000-60601 (numbers collected in data/oc4semi/DEFINITION.md).
+#  [HD]  data/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat (joints, members,
 #        diameters, drag coefficients); transcribed with scripts/hydrodyn_members_to_yaml.py.
-#  [ED]  shared/reference/nrel5mw/NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat (+ _Tower.dat).
+#  [ED]  data/nrel5mw/NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat (+ _Tower.dat).
 #  [J09] Jonkman et al. 2009, NREL/TP-500-38060 (NREL 5 MW: rotor mass 110,000 kg, rotor inertia
 #        38,759,236 kg m^2 about the shaft, blade cm 20.475 m from the root).
-#  [W]   shared/reference/oc4semi/HydroData/marin_semi.1, WAMIT added mass, infinite-period limit.
+#  [W]   marin_semi.1 of OpenFAST r-test (data/oc4semi/README.md), WAMIT added mass, infinite-period limit.
 #
 # Body frame = global frame at rest: origin on the SWL at the platform centre, z up, x downwind.
 

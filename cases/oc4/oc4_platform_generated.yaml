@@ -5,7 +5,7 @@
 # agree in hydrostatics and mass within 0.1 %.
 #
 # Sources as oc4_platform.yaml: [R14] Robertson et al. 2014, NREL/TP-5000-60601
-# (shared/reference/oc4semi/DEFINITION.md); [HD] the OC4 HydroDyn deck (joints, diameters, Cd).
+# (data/oc4semi/DEFINITION.md); [HD] the OC4 HydroDyn deck (joints, diameters, Cd).
 semi:
   hydrostatics: nonlinear
   strip_length: 1.0                  # HydroDyn MDivSize [HD]

@@ -1,7 +1,7 @@
 fowtsim: 1
 title: NREL 5 MW on the OC4 semi, the condition of OpenFAST's r-test 5MW_OC4Semi_WSt_WavesWN (white noise, 8 m/s)
 # The sea state and turbine of the widely used OpenFAST regression case 5MW_OC4Semi_WSt_WavesWN
-# (../shared/reference/oc4semi/: the .fst, SeaState.dat, ElastoDyn and ServoDyn files), so that a
+# (data/oc4semi/, data/nrel5mw/: the .fst, SeaState.dat, ElastoDyn and ServoDyn files), so that a
 # user can run both codes on one condition and compare the .out files (same channel names):
 #   - waves: white noise (WaveMod 3), WaveHs 1.788414471 m, band WvLowCOff 0.314159 to WvHiCOff
 #     1.570796 rad/s (0.05-0.25 Hz), WaveDir 0, WaveTMax 600 s (our repeat period);

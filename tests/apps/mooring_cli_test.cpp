@@ -90,7 +90,7 @@ std::string load_error(const std::string& lines) {
 }  // namespace
 
 // OC4 DeepCwind: the offsets CSV's surge restoring slope at zero offset against the published
-// linearised mooring stiffness K11 = 7.08e4 N/m (shared/reference/oc4semi/DEFINITION.md, from
+// linearised mooring stiffness K11 = 7.08e4 N/m (data/oc4semi/DEFINITION.md, from
 // NREL/TP-5000-60601): dFx/dx = -K11 within 2 %, by central differences over +-2 m (the default
 // --range 30 --n 31 grid).
 TEST(MooringCli, Oc4OffsetsCsvAndSurgeSlope) {

@@ -1,6 +1,6 @@
 // `fowtsim stats|psd|rao`: the real CLI on a small .out written here (a sine with a start-up
 // transient, a random-phase wave and a response with a known constant transfer function) and on the
-// genuine OpenFAST output in shared/reference/formats/.
+// genuine OpenFAST output in data/formats/.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>

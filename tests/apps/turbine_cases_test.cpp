@@ -82,7 +82,7 @@ TEST(TurbineCases, AboveRatedHoldsSpeedAndPower) {
 
 // Closed loop: a wind step 12 -> 14 m/s. The controller returns to rated power and speed, and the
 // pitch never moves faster than its rate limit, 8 deg/s (PC_MaxRat 0.1396263 rad/s: Jonkman 2009
-// ch. 7 and the controller table of shared/reference/README.md).
+// ch. 7 and the controller table of data/nrel5mw/README.md).
 TEST(TurbineCases, WindStepSettlesBackToRatedPower) {
   const auto t = run_case("step_12_14mps");
   EXPECT_NEAR(mean_after(t, "GenPwr", 80.0), 5000.0, 0.02 * 5000.0);

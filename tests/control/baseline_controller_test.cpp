@@ -1,6 +1,6 @@
 // NREL 5 MW baseline controller: torque law, generator-speed filter, gain-scheduled PI with
 // anti-windup and rate limit, initialisation at an operating point, checkpoints.
-// Sources: Jonkman et al. (2009) NREL/TP-500-38060 ch. 7 ("J09"); shared/reference/README.md,
+// Sources: Jonkman et al. (2009) NREL/TP-500-38060 ch. 7 ("J09"); data/nrel5mw/README.md,
 // "Controller (no DISCON.IN)" ("REF") for the floating (OC3-Hywind) values.
 #include <gtest/gtest.h>
 

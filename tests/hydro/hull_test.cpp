@@ -40,7 +40,7 @@ void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 namespace fowt::hydro::test {
 
 /// The OC4 DeepCwind semi from the HydroDyn deck
-/// (shared/reference/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat, MEMBER JOINTS and
+/// (data/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat, MEMBER JOINTS and
 /// MEMBERS tables). The base column (members 5-7) and its cap (23-25) are one member from z = -20
 /// to -14. Coefficients: transverse Cd from the deck (DEFINITION.md), Ca = `ca` on every member,
 /// and at the base-column bottoms the heave-plate axial drag 9.6 (deck) and axial Ca = `ca_plate`.
@@ -283,8 +283,8 @@ TEST(HullEvaluate, DryMemberCarriesNothingAndNoAllocation) {
   EXPECT_EQ(to_vector(od.total).norm(), 0.0);
 }
 
-// Low-frequency added mass of the OC4 strips vs WAMIT (shared/reference/oc4semi/HydroData/
-// marin_semi.1; WAMIT writes the zero-frequency (infinite-period) limit with PER = -1 and the
+// Low-frequency added mass of the OC4 strips vs WAMIT (OpenFAST r-test's marin_semi.1, not copied:
+// data/oc4semi/README.md; WAMIT writes the zero-frequency (infinite-period) limit with PER = -1 and the
 // infinite-frequency limit with PER = 0; dimensional = rho * value, L = 1).
 // Coefficients: Ca = 1 on every member (2D potential flow of a circle); heave plates (base-column
 // bottoms, D = 24 m): axial added mass of a thin circular disc, (8/3) rho R^3 (Lamb, Hydrodynamics

@@ -1,4 +1,4 @@
-// The AeroDyn v15 readers on the NREL 5 MW files (shared/reference/nrel5mw/), bad-input messages,
+// The AeroDyn v15 readers on the NREL 5 MW files (data/nrel5mw/), bad-input messages,
 // and the NREL 5 MW rotor built from them: steady-state power and thrust against OpenFAST.
 #include <gtest/gtest.h>
 

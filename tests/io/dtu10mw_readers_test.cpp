@@ -1,5 +1,5 @@
 // The OpenFAST readers on the DTU 10 MW files as staged in turbines/dtu10mw/ (copied unchanged from
-// shared/reference/dtu10mw/openfast_landbased/, [B8] = Bing008/DTU-10MW-Landbased-OpenFAST-v3.3.0;
+// data/dtu10mw/openfast_landbased/, [B8] = Bing008/DTU-10MW-Landbased-OpenFAST-v3.3.0;
 // only Cylinder_Aerodyn15.dat renamed to the Cylinder_AeroDyn15.dat the AeroDyn main file lists):
 // the 40-node AeroDyn blade with its prebend (BlCrvAC), the six AeroDyn15 polars, the ElastoDyn
 // blade (a 17-column table, columns found by name) and the land tower.
@@ -78,7 +78,7 @@ TEST(Dtu10mwReaders, ElastoDynBladeColumnsByName) {
   EXPECT_DOUBLE_EQ(b.twist_deg[5], 42.78353);  // StrcTwst, row 6 (PitchAxis there is 0.02043)
   EXPECT_DOUBLE_EQ(b.flap_stiffness_Nm2.front(), 61872000000.0);
   EXPECT_DOUBLE_EQ(b.edge_stiffness_Nm2.front(), 61012000000.0);
-  // Blade mass, trapezoidal over the 86.4 m blade: 41,739 kg (shared/reference/dtu10mw/README.md).
+  // Blade mass, trapezoidal over the 86.4 m blade: 41,739 kg (data/dtu10mw/README.md).
   double m = 0;
   for (std::size_t i = 1; i < b.span_fraction.size(); ++i)
     m += 0.5 * (b.mass_per_length_kgm[i] + b.mass_per_length_kgm[i - 1]) *

@@ -1,4 +1,4 @@
-// The ElastoDyn tower reader on the NREL 5 MW files (shared/reference/nrel5mw/), and the land-based
+// The ElastoDyn tower reader on the NREL 5 MW files (data/nrel5mw/), and the land-based
 // NREL 5 MW tower with its rotor-nacelle assembly against the published fixed-base frequencies.
 #include <gtest/gtest.h>
 

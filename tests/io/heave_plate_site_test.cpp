@@ -51,7 +51,7 @@ std::string load_error(const std::string& text, const std::string& name) {
 }  // namespace
 
 // The floating tower and RNA: tower mass 879,381 kg and RNA (tower-top) mass 676,723 kg, LIFES50+ D4.2
-// Tables 1, 13-14 (as staged in shared/reference/dtu10mw/README.md); hub 118.04 m above the SWL from
+// Tables 1, 13-14 (as staged in data/dtu10mw/README.md); hub 118.04 m above the SWL from
 // the NAUTILUS ElastoDyn deck: TowerHt 114.667 + Twr2Shft 2.75 + 7.1 sin 5 deg (OverHang, ShftTilt).
 TEST(HeavePlateSite, FloatingTowerMassRnaAndHubHeight) {
   const io::LoadedCase c = io::load_case(kStudy + "design3_parked.yaml");
@@ -330,7 +330,7 @@ TEST(HeavePlateSite, BadFairleadReferences) {
 // The OC4 DeepCwind from platform.semi parameters (cases/oc4/oc4_platform_generated.yaml) with its
 // fairleads left to the generator (`fairleads: {z: -14}`, no radius: on the base columns' top edge,
 // 28.868 + 24/2 = 40.868 m) and the mooring as a spread reproduce the OC4 MAP deck's lines
-// (cases/oc4/oc4_mooring.yaml, shared/reference/oc4semi/...MAP.dat: fairleads (20.434, 35.393, -14),
+// (cases/oc4/oc4_mooring.yaml, data/oc4semi/...MAP.dat: fairleads (20.434, 35.393, -14),
 // (-40.868, 0, -14), (20.434, -35.393, -14), anchors 837.6 m out on the same headings) and tensions.
 TEST(HeavePlateSite, Oc4SpreadReproducesTheMapDeck) {
   const std::string oc4 = std::string(FOWT_SOURCE_DIR) + "/cases/oc4/";

@@ -1,5 +1,5 @@
 // Øye's dynamic-stall decomposition (aero/dynamic_stall.hpp) of the eight NREL 5 MW polars
-// (shared/reference/nrel5mw/Airfoils): f_st in [0, 1], Cl_fs continuous and bounded, the static
+// (data/nrel5mw/Airfoils): f_st in [0, 1], Cl_fs continuous and bounded, the static
 // polar recovered exactly in the steady state, alpha0 within 0.7 deg of the files' UA data (and
 // Cl_alpha, the largest secant slope, within 25 % of their C_nalpha); the cylinders
 // (Cl = 0) have no dynamic stall.

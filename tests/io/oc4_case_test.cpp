@@ -1,5 +1,5 @@
 // The OC4 DeepCwind case files (cases/oc4/) as a user runs them, against published and WAMIT
-// reference values (shared/reference/oc4semi/).
+// reference values (data/oc4semi/).
 #include <gtest/gtest.h>
 
 #include <cmath>

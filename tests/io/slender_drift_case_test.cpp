@@ -1,6 +1,6 @@
 // `platform.wave_drift: {source: slender_body}` on OC4 DeepCwind (cases/oc4): the slender-body
 // mean surge drift in head seas against the diagonal of the WAMIT QTF
-// shared/reference/oc4semi/HydroData/marin_semi.12d (ULEN 1 m: T = Re x rho g, io/wamit_qtf.cpp),
+// data/oc4semi/HydroData/marin_semi.12d (ULEN 1 m: T = Re x rho g, io/wamit_qtf.cpp),
 // and the option in a time-domain run.
 #include <gtest/gtest.h>
 #include <unistd.h>

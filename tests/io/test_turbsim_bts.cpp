@@ -1,4 +1,4 @@
-// TurbSim .bts reader: the genuine example (shared/reference/formats/example_turbsim_fullfield.bts,
+// TurbSim .bts reader: the genuine example (data/formats/example_turbsim_fullfield.bts,
 // from OpenFAST r-test FAST.Farm ModAmb_3 Low.bts), a hand-built file read back exactly, Taylor
 // convection on the real field, and bad files.
 #include <gtest/gtest.h>

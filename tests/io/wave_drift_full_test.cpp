@@ -1,5 +1,5 @@
 // Slow drift from the FULL difference-frequency QTF of the OC4 WAMIT file
-// shared/reference/oc4semi/HydroData/marin_semi.12d (`platform.wave_drift: {method: full}`, issue
+// data/oc4semi/HydroData/marin_semi.12d (`platform.wave_drift: {method: full}`, issue
 // #10): the file read back in SI units (x rho g ULEN for forces, rho g ULEN^2 for moments, the
 // values typed from its rows), a regular wave's mean drift = the file's diagonal x A^2 for full and
 // newman alike, bichromatic seas against the closed form

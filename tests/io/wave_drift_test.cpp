@@ -1,5 +1,5 @@
 // Second-order slow drift from panel-code data (issue #10): the mean-drift coefficients read from
-// the OC4 WAMIT file shared/reference/oc4semi/HydroData/marin_semi.12d (its diagonal, made
+// the OC4 WAMIT file data/oc4semi/HydroData/marin_semi.12d (its diagonal, made
 // dimensional with rho g ULEN, ULEN = 1 m), the mean drift force of a regular wave in the time
 // domain = rho g A^2 T(w) at a tabulated period, Newman's approximation for a bichromatic sea vs
 // its closed form, and a QTF whose headings do not cover the sea.

@@ -47,7 +47,7 @@ MooringLine twin_line() {
   return ln;
 }
 
-// OC4 chain (shared/reference/oc4semi/..._MoorDyn.dat) cut at 500 m from the anchor, in the
+// OC4 chain (data/oc4semi/..._MoorDyn.dat) cut at 500 m from the anchor, in the
 // suspended part, so that a clump weight there hangs in the water.
 MooringEnvironment oc4_env() { return {1025.0, 9.80665, 200.0}; }
 

@@ -19,7 +19,7 @@ using namespace fowt::mooring;
 
 namespace {
 
-// OC4-DeepCwind line from shared/reference/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat:
+// OC4-DeepCwind line from data/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat:
 // type "main" D 0.0766 m, 113.35 kg/m, EA 7.536e8 N, BA/-zeta -1, Cd 2.0, Ca 0.8, CdAx 0.4,
 // CaAx 0.25; L 835.35 m, 20 segments; kbot 3e6 Pa/m, cbot 3e5 Pa s/m; depth 200 m. Anchor at
 // radius 837.6 m (z -200), fairlead at radius 40.868 m (z -14). No seabed friction in the deck.

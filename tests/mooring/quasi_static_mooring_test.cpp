@@ -18,7 +18,7 @@ using namespace fowt::mooring;
 
 namespace {
 
-// OC4-DeepCwind mooring from shared/reference/oc4semi/ (MAP++ deck
+// OC4-DeepCwind mooring from data/oc4semi/ (MAP++ deck
 // NRELOffshrBsline5MW_OC4DeepCwindSemi_MAP.dat: line 1 anchor (418.8, 725.383, -200), fairlead
 // (20.434, 35.393, -14), repeated at 120 and 240 deg; MoorDyn deck lists the same three lines).
 // Line type "Material": D 0.0766 m, 113.35 kg/m, EA 7.536e8 N, CB 1.0; L 835.35 m.
@@ -78,7 +78,7 @@ TEST(QuasiStaticMooring, Oc4ZeroOffsetAgainstPublishedValues) {
   EXPECT_NEAR(w.moment_Nm.norm(), 0.0, 1e-3 * s.horizontal_N);
   for (const auto& t : m.tensions()) EXPECT_NEAR(t.fairlead_N, m.tensions()[0].fairlead_N, 1e-3);
 
-  // Vertical pull of the three lines from the published mass balance (shared/reference/oc4semi/
+  // Vertical pull of the three lines from the published mass balance (data/oc4semi/
   // DEFINITION.md, Robertson et al. 2014 NREL/TP-5000-60601): buoyancy 13,917 m^3 x 1025 kg/m^3
   // minus platform 1.3473e7 kg, tower 249,718 kg, hub 56,780 kg, blades 3 x 17,740 kg and nacelle
   // 240,000 kg = 1.922e5 kg ("~1.93e5 kg" in DEFINITION.md). Tolerance 1%: the masses carry 4-5
@@ -89,7 +89,7 @@ TEST(QuasiStaticMooring, Oc4ZeroOffsetAgainstPublishedValues) {
   const double pull_kg = 13917.0 * 1025.0 - (1.3473e7 + 249718.0 + 56780.0 + 3 * 17740.0 + 240000.0);
   EXPECT_NEAR(-w.force_N.z() / (pull_kg * 9.80665), 1.0, 0.01);
 
-  // Linearised mooring stiffness at zero offset, shared/reference/oc4semi/DEFINITION.md (from
+  // Linearised mooring stiffness at zero offset, data/oc4semi/DEFINITION.md (from
   // NREL/TP-5000-60601, marked "(check)"): K11 = K22 = 7.08e4 N/m, K33 = 1.91e4 N/m,
   // K44 = K55 = 8.73e7 N m/rad. Tolerance 5% for that uncertainty.
   EXPECT_NEAR(K(0, 0) / 7.08e4, 1.0, 0.05);

@@ -49,7 +49,7 @@ inline const Dtu10mwSteadyPoint& dtu10mw_table35(double wind_ms) {
 /// its 6 rpm minimum speed and pitches for the most power there. [UNVERIFIED]: the report is not in the
 /// stored material and PyWake tabulates power and Ct only; these are the report's values as quoted in
 /// issue #9 and turbines/dtu10mw/README.md. The minimum speed itself is verified: 0.6283 rad/s in the
-/// DTU WE controller input of [NAU] (shared/reference/dtu10mw/README.md).
+/// DTU WE controller input of [NAU] (data/dtu10mw/README.md).
 struct Dtu10mwMinSpeedPoint {
   double wind_ms, pitch_deg, rpm;
 };
@@ -57,7 +57,7 @@ inline constexpr Dtu10mwMinSpeedPoint kDtu10mwTable35MinSpeed[] = {
     {4, 2.751, 6.0}, {5, 1.966, 6.0}, {6, 0.896, 6.0}, {7, 0.0, 6.0}};
 
 /// The DTU Wind Energy controller's minimum-pitch table for the DTU 10 MW: `wpdata.100` of the LIFES50+
-/// FAST model [NAU], shared/reference/dtu10mw/platform/nautilus10/DTU10MWRWT_NAUTILUS_GoM_FAST_v1.00/
+/// FAST model [NAU], data/dtu10mw/platform/nautilus10/DTU10MWRWT_NAUTILUS_GoM_FAST_v1.00/
 /// 3_operational1/Control/wpdata.100 (wind speed [m/s], pitch [deg]; the controller input's
 /// "theta_min = 100" selects it). The `dtu10mw_land` preset's min_pitch_schedule.
 struct Dtu10mwWpdataPoint {
@@ -68,7 +68,7 @@ inline constexpr Dtu10mwWpdataPoint kDtu10mwWpdata100[] = {{0.0, 2.680706}, {4.0
                                                            {50.0, 0.000048}};
 
 /// Rotor performance of the OpenFAST model [B8] (turbines/dtu10mw/Cp_Ct_Cq_10MW.txt, ROSCO/CCBlade,
-/// rigid rotor): Cp,max 0.473 at TSR 8.0, pitch 0 (shared/reference/dtu10mw/README.md, Key facts).
+/// rigid rotor): Cp,max 0.473 at TSR 8.0, pitch 0 (data/dtu10mw/README.md, Key facts).
 inline constexpr double kDtu10mwRoscoCpMax = 0.473;
 inline constexpr double kDtu10mwRoscoCpMaxTsr = 8.0;
 

@@ -1,5 +1,5 @@
 #pragma once
-// Test support: the OC4 DeepCwind mooring (shared/reference/oc4semi/
+// Test support: the OC4 DeepCwind mooring (data/oc4semi/
 // NRELOffshrBsline5MW_OC4DeepCwindSemi_MAP.dat: line 1 anchor (418.8, 725.383, -200), fairlead
 // (20.434, 35.393, -14), repeated at 120 and 240 deg; line type D 0.0766 m, 113.35 kg/m in air,
 // EA 7.536e8 N, seabed friction CB 1.0; unstretched length 835.35 m; 200 m of water).

@@ -15,7 +15,7 @@ bem: {tip_loss: true, hub_loss: true, tangential_induction: true, drag_in_axial:
       skew_correction: true}
 drivetrain: {gearbox_ratio: 50, generator_inertia: 1500.5, generator_efficiency: 0.94}
 # The preset holds the 6 rpm minimum speed at 4-7 m/s and pitches there to the DTU WE controller's
-# minimum-pitch table (wpdata.100 of the LIFES50+ model, shared/reference/dtu10mw/platform/nautilus10/
+# minimum-pitch table (wpdata.100 of the LIFES50+ model, data/dtu10mw/platform/nautilus10/
 # .../Control/wpdata.100: the pitch of the most power at 6 rpm, as Bak et al. 2013 Table 3.5), read
 # against the hub-height wind filtered with 12.5 s (control/baseline_controller.cpp). To change it:
 #   min_pitch_schedule: {wind_speed: [4, 5, 6, 7, 8], pitch_deg: [...]}   # a table of your own

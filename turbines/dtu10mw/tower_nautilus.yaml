@@ -2,7 +2,7 @@
 # 107 m long) with the rotor-nacelle assembly as a rigid body on top; hub 118.04 m above the SWL.
 # A `tower:` section (docs/case_format.md); paths are relative to this file. Every number is from the
 # LIFES50+ FAST v8.16 deck of the DTU 10 MW on NAUTILUS-10 [NAU] (DTU Wind Energy, 2018;
-# shared/reference/dtu10mw/platform/nautilus10/.../0_static/DTU_10MW_NAUTILUS_GoM_ElastoDyn.dat and
+# data/dtu10mw/platform/nautilus10/.../0_static/DTU_10MW_NAUTILUS_GoM_ElastoDyn.dat and
 # Tower/DTU_10MW_NAUTILUS_GoM_ElastoDyn_Tower.dat; turbines/dtu10mw/README.md):
 #  - tower: 30 stations, 11,145 -> 5,412 kg/m, 879.4 t (LIFES50+ D4.2: 879,381 kg), 1.9 % / 10 % damping;
 #  - RNA: as the land tower's (tower_land.yaml) except NacMass 446,006.25 kg ([NAU]; [B8] has 446,036.25).

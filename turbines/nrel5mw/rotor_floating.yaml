@@ -3,7 +3,7 @@
 # section's `rna.elastodyn`; the rotor inertia about the shaft from its blades and hub.
 # Sources: Jonkman et al. 2009, NREL/TP-500-38060 (gearbox 97:1, generator inertia 534.116 kg m^2
 # on the HSS, efficiency 94.4 %, controller ch. 7); AeroDyn blade and airfoil files of OpenFAST's
-# r-test (shared/reference/nrel5mw/README).
+# r-test (data/nrel5mw/README.md).
 blade: NRELOffshrBsline5MW_AeroDyn_blade.dat
 airfoils: [Airfoils/Cylinder1.dat, Airfoils/Cylinder2.dat, Airfoils/DU40_A17.dat, Airfoils/DU35_A17.dat,
            Airfoils/DU30_A17.dat, Airfoils/DU25_A17.dat, Airfoils/DU21_A17.dat, Airfoils/NACA64_A17.dat]

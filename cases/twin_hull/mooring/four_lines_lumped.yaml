@@ -6,7 +6,7 @@
 #
 # Hydrodynamic coefficients (NOT given by the source; assumed, on the volume-equivalent diameter):
 #   chain: Cd 2.0, Ca 0.8, axial 0.4 / 0.25 (the OC4 MoorDyn deck's chain,
-#     shared/reference/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat);
+#     data/oc4semi/NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat);
 #   polyester and fibre link: Cd 1.6, Ca 1.0, axial 0.05 / 0 (the rope of MoorDyn's documented
 #     sample line type, docs/inputs.rst of FloatingArrayDesign/MoorDyn).
 # Elements: chain 2, polyester 4, fibre link 2 per line (n_elements). The polyester's EA (4.40e11 N,

@@ -1,6 +1,6 @@
 // A test controller library in the Bladed DISCON style: the NREL 5 MW baseline controller, floating
 // (OC3-Hywind) variant, written independently of control/baseline_controller.cpp from Jonkman et al.
-// (2009) NREL/TP-500-38060 ch. 7 and the constants of shared/reference/README.md ("Controller (no
+// (2009) NREL/TP-500-38060 ch. 7 and the constants of data/nrel5mw/README.md ("Controller (no
 // DISCON.IN)"). It talks only through the swap array, with the Bladed record numbers written out
 // (1-based in the comments, avrSWAP[n - 1] in C). States persist between calls in static storage,
 // as in a Fortran DISCON with SAVE variables.
