@@ -47,7 +47,7 @@ enum class OutOfGrid {
 
 struct FullFieldOptions {
   /// Rotation of the grid about the vertical through the origin: the wind travels towards beta,
-  /// counter-clockwise from +x (CONVENTIONS.md; InflowWind PropagationDir = -beta).
+  /// counter-clockwise from +x (docs/conventions.md; InflowWind PropagationDir = -beta).
   double direction_rad = 0.0;
   /// Upflow: the grid is tilted about the hub point (0, 0, surface + hub height) by theta
   /// (positive: x' rises), as InflowWind's VFlowAng rotates the box.

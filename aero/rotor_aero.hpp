@@ -9,11 +9,11 @@
 /// Each node's position and velocity come from the shaft frame's motion plus the rotation about the shaft, so platform and tower motion give
 /// aerodynamic damping without a coefficient.
 ///
-/// Frames (global frame as CONVENTIONS.md: x downwind nominal, z up):
+/// Frames (global frame as docs/conventions.md: x downwind nominal, z up):
 /// - Shaft frame (non-rotating), columns of `shaft_orientation`: x_s along the shaft pointing
 ///   downwind (from the rotor towards the nacelle; OpenFAST's xs), z_s the direction of blade 1 at
 ///   azimuth 0 without precone (up for an untilted, unyawed rotor), y_s = z_s x x_s.
-///   For yaw psi_y and a tilt t (upwind end up, CONVENTIONS.md), shaft_orientation = Rz(psi_y) Ry(t).
+///   For yaw psi_y and a tilt t (upwind end up, docs/conventions.md), shaft_orientation = Rz(psi_y) Ry(t).
 /// - The rotor spins about +x_s (clockwise looking downwind); blade k (0-based) is at azimuth
 ///   psi + 2 pi k / B, radial direction e_r = cos(psi_k) z_s - sin(psi_k) y_s (azimuth 0 = blade 1 up).
 /// - Precone beta (OpenFAST's PreCone sign: + tips downwind; the NREL 5 MW has -2.5 deg):

@@ -8,7 +8,7 @@
 
 namespace fowt::aero {
 
-/// Heights: h = z - surface_level_m, with z the global height (CONVENTIONS.md: z up, z = 0 on the
+/// Heights: h = z - surface_level_m, with z the global height (docs/conventions.md: z up, z = 0 on the
 /// mean still-water level). surface_level_m = 0 measures every height from the SWL, as OpenFAST does
 /// offshore (InflowWind's heights are above "ground", which offshore is the MSL).
 struct SteadyWindParams {
@@ -18,7 +18,7 @@ struct SteadyWindParams {
   /// 6.3.1.2 (normal wind profile, onshore); 0.14 for offshore extreme/normal models (IEC 61400-3).
   double shear_exponent = 0.0;
   /// beta [rad]: the direction the wind blows towards, counter-clockwise from +x about +z, like
-  /// waves and current (CONVENTIONS.md). InflowWind's PropagationDir is positive clockwise (towards
+  /// waves and current (docs/conventions.md). InflowWind's PropagationDir is positive clockwise (towards
   /// -y): beta = -PropagationDir.
   double direction_rad = 0.0;
   /// theta [rad]: upflow (InflowWind VFlowAng, same sign): positive tilts the flow upwards (+z).

@@ -1,6 +1,6 @@
 #pragma once
 /// \file The wind a rotor, tower or topside feels: the undisturbed inflow as a function of time and
-/// position (global frame, CONVENTIONS.md: x downwind nominal, z up from the still-water level).
+/// position (global frame, docs/conventions.md: x downwind nominal, z up from the still-water level).
 /// Concrete fields (steady with shear and gusts, TurbSim full field) implement this interface; the
 /// rotor and the tower-drag models only ever see it.
 #include "core/types.hpp"

@@ -20,7 +20,7 @@ enum class GustKind { none, step, ramp, eog, edc };
 struct GustState {
   double reference_speed_change_ms = 0.0;  ///< dU_ref [m/s]: added to the reference speed (profile scaled)
   double uniform_speed_change_ms = 0.0;    ///< dU_uni [m/s]: added at every height above the surface
-  double direction_change_rad = 0.0;       ///< dtheta [rad]: counter-clockwise about +z (CONVENTIONS.md)
+  double direction_change_rad = 0.0;       ///< dtheta [rad]: counter-clockwise about +z (docs/conventions.md)
 };
 
 struct WindGust {

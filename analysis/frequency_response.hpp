@@ -2,7 +2,7 @@
 /// \file Frequency-domain response of the linear model to regular waves of unit amplitude:
 ///   X(omega, beta) = [-omega^2 M + i omega B + K]^-1 F(omega, beta)
 /// with the wave elevation at the global origin Re{e^{i omega t}} (RAO phase: lead of the response
-/// over that elevation, CONVENTIONS.md travel direction beta).
+/// over that elevation, docs/conventions.md travel direction beta).
 ///
 /// Excitation F = F_inertia + F_drag on the platform rows (the tower and rotor see no wave load):
 /// - F_inertia: Hull::evaluate itself, with the platform held at the equilibrium pose in a wave of

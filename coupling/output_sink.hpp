@@ -6,7 +6,7 @@
 namespace fowt::coupling {
 
 struct ChannelInfo {
-  std::string name;  ///< OpenFAST name where one exists (CONVENTIONS.md)
+  std::string name;  ///< OpenFAST name where one exists (docs/conventions.md)
   std::string unit;  ///< as written in the units row, without parentheses
 };
 

@@ -9,7 +9,7 @@ namespace fowt::hydro {
 
 enum class CurrentKind { none, uniform, power_law };
 
-/// Horizontal current U(z) in direction `direction_rad` (travels towards, CONVENTIONS.md).
+/// Horizontal current U(z) in direction `direction_rad` (travels towards, docs/conventions.md).
 /// uniform: U = surface speed at every depth; power law: U(z) = U0 ((z + h)/h)^exponent, h the
 /// water column (DNV-RP-C205 4.1.4, 1/7 for tidal currents). Zero above the SWL.
 struct CurrentProfile {

@@ -3,7 +3,7 @@
 
 namespace fowt::hydro {
 
-/// Global frame (CONVENTIONS.md): z up, origin on the mean sea level (MSL) at the platform's
+/// Global frame (docs/conventions.md): z up, origin on the mean sea level (MSL) at the platform's
 /// reference point. The still-water level (SWL) is at z = mean_level_m (tide / surge offset);
 /// the seabed at z = -depth_m, so the water column is depth_m + mean_level_m thick.
 struct SeaEnvironment {

@@ -56,7 +56,7 @@ struct WaveSystem {
   double gamma = 0.0;          ///< JONSWAP peak shape; 0 = default from Hs, Tp
   double omega_min_rads = 0.0; ///< spectral band (white noise: the band; others: cut-offs) [rad/s]
   double omega_max_rads = 0.0;
-  double direction_rad = 0.0;  ///< travel direction (CONVENTIONS.md)
+  double direction_rad = 0.0;  ///< travel direction (docs/conventions.md)
   double phase_rad = 0.0;      ///< regular waves only
   DirectionalSpreading spreading;  ///< spectral systems only; none = unidirectional at direction_rad
 };

@@ -5,7 +5,7 @@ namespace fowt::hydro {
 
 /// Elevation of this component: a cos(omega t - k (x cos(beta) + y sin(beta)) + phase), about the SWL.
 /// `direction_rad` (beta) is the direction the wave travels towards, from +x counter-clockwise
-/// (0 = along +x, with the wind; CONVENTIONS.md).
+/// (0 = along +x, with the wind; docs/conventions.md).
 struct WaveComponent {
   double amplitude_m = 0.0;      ///< a [m]
   double omega_rads = 0.0;       ///< circular frequency [rad/s], > 0

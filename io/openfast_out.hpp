@@ -1,6 +1,6 @@
 #pragma once
 /// \file OpenFAST-style text time series (.out): free title lines, a row of channel names, a row
-/// of units in parentheses, then tab-separated rows, Time first (CONVENTIONS.md). pyDatView and
+/// of units in parentheses, then tab-separated rows, Time first (docs/conventions.md). pyDatView and
 /// openfast_toolbox read these files as they read OpenFAST's.
 #include <cstdio>
 #include <string>

@@ -3,7 +3,7 @@
 /// global mass, elastic and geometric stiffness, fixed-base modes, and the mass coupling of its
 /// elastic DOFs with a moving base (for the tower on the floating platform).
 ///
-/// Beam frame: the axis is the beam frame's z axis (the tower frame of CONVENTIONS.md: fixed to
+/// Beam frame: the axis is the beam frame's z axis (the tower frame of docs/conventions.md: fixed to
 /// the platform at the tower base, x fore-aft, y side-side). Node i is at (0, 0, z_i), node 0 at
 /// `base_z_m`, the last node at `top_z_m`. Global DOF of (node i, component c) = 6 i + c with
 /// c = [ux uy uz rx ry rz] (BeamElement's order). Gravity acts along -z of the beam frame (an

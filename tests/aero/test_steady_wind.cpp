@@ -63,7 +63,7 @@ TEST(SteadyWind, HeightsFromAGivenSurfaceLevel) {
 }
 
 TEST(SteadyWind, DirectionRotatesCounterClockwiseAboutZ) {
-  // Closed form: V = U [cos(beta), sin(beta), 0]; beta counter-clockwise from +x (CONVENTIONS.md).
+  // Closed form: V = U [cos(beta), sin(beta), 0]; beta counter-clockwise from +x (docs/conventions.md).
   SteadyWindParams p = base();
   p.shear_exponent = 0.0;
   for (double deg : {0.0, 30.0, 90.0, -45.0, 180.0}) {

@@ -1,5 +1,5 @@
 // A numerical failure stops with exit status 3 and keeps the rows written up to it on disk
-// (CONVENTIONS.md, "Errors and exit codes").
+// (docs/conventions.md, "Errors and exit codes").
 #include <gtest/gtest.h>
 
 #include <cstdlib>

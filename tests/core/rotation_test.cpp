@@ -4,7 +4,7 @@
 
 using namespace fowt;
 
-// Round trip of the documented z-y'-x'' sequence (CONVENTIONS.md) at large angles.
+// Round trip of the documented z-y'-x'' sequence (docs/conventions.md) at large angles.
 TEST(Rotation, EulerRoundTripAtLargeAngles) {
   const Vec3 rpy(0.4, -0.3, 2.5);
   const Vec3 back = euler_from_rotation(rotation_from_euler(rpy.x(), rpy.y(), rpy.z()));

@@ -197,5 +197,5 @@ TEST(LinearModel, HeeledEquilibriumOfAnOffCentreMassMatchesTheWallSidedFormula) 
   for (int i = 0; i < 30; ++i) t -= (t * (GM + 0.5 * BM * t * t) - dy) / (GM + 1.5 * BM * t * t);
   const double phi = std::atan(t);
   std::printf("heel %.4f deg, wall-sided formula %.4f deg\n", -roll * 180 / M_PI, phi * 180 / M_PI);
-  EXPECT_NEAR(-roll, phi, 0.01 * phi);  // port down = negative roll about +x (CONVENTIONS.md)
+  EXPECT_NEAR(-roll, phi, 0.01 * phi);  // port down = negative roll about +x (docs/conventions.md)
 }

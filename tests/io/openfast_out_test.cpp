@@ -1,5 +1,5 @@
 // The .out layout users open in pyDatView / openfast_toolbox: title lines, a channel-name row,
-// a units row in parentheses, tab-separated rows, Time first (CONVENTIONS.md). Read back with our
+// a units row in parentheses, tab-separated rows, Time first (docs/conventions.md). Read back with our
 // own reader, and the reader checked on the genuine SeaState output in data/formats/.
 #include <gtest/gtest.h>
 

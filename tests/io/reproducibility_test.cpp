@@ -1,4 +1,4 @@
-// CONVENTIONS.md, Reproducibility: the same case and seed give bit-identical output on the same
+// docs/conventions.md, Reproducibility: the same case and seed give bit-identical output on the same
 // build; another seed gives another sea.
 #include <gtest/gtest.h>
 
