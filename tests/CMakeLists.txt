@@ -65,3 +65,9 @@ endif()
 
 # The module graph: a physics folder including another (or anything above it) fails this test.
 add_test(NAME Architecture.ModuleLayering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+
+# The repository is self-contained: no tracked file names a path outside it, and the data folder the
+# tests read is inside it (tests/self_contained.cmake; data/README.md).
+find_package(Git QUIET)
+add_test(NAME Repository.SelfContained COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+         -DDATA_DIR=${FOWT_DATA_DIR} -DGIT=${GIT_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/self_contained.cmake)
