@@ -71,3 +71,8 @@ add_test(NAME Architecture.ModuleLayering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=
 find_package(Git QUIET)
 add_test(NAME Repository.SelfContained COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
          -DDATA_DIR=${FOWT_DATA_DIR} -DGIT=${GIT_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/self_contained.cmake)
+# One version number (project(VERSION)): `fowtsim --version`, a run's .out title and summary print it,
+# CHANGELOG.md and CITATION.cff name it (tests/version.cmake).
+add_test(NAME Release.Version COMMAND ${CMAKE_COMMAND} -DFOWTSIM=$<TARGET_FILE:fowtsim> -DVERSION=${PROJECT_VERSION}
+         -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/version_test
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake)
