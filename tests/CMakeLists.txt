@@ -27,7 +27,7 @@ foreach(m core hydro structure mooring aero control post coupling analysis io ap
     target_link_libraries(tests_${m} PRIVATE ${FOWT_TEST_LIBS_${m}} GTest::gtest GTest::gtest_main)
     target_include_directories(tests_${m} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(tests_${m} PRIVATE
-      FOWT_REFERENCE_DIR="${FOWT_REFERENCE_DIR}"
+      FOWT_REFERENCE_DIR="${FOWT_DATA_DIR}"
       FOWT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       FOWT_CLI="$<TARGET_FILE:fowtsim>")
     add_dependencies(tests_${m} fowtsim)
@@ -73,3 +73,14 @@ endif()
 
 # The module graph: a physics folder including another (or anything above it) fails this test.
 add_test(NAME Architecture.ModuleLayering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+
+# The repository is self-contained: no tracked file names a path outside it, and the data folder the
+# tests read is inside it (tests/self_contained.cmake; data/README.md).
+find_package(Git QUIET)
+add_test(NAME Repository.SelfContained COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+         -DDATA_DIR=${FOWT_DATA_DIR} -DGIT=${GIT_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/self_contained.cmake)
+# One version number (project(VERSION)): `fowtsim --version`, a run's .out title and summary print it,
+# CHANGELOG.md and CITATION.cff name it (tests/version.cmake).
+add_test(NAME Release.Version COMMAND ${CMAKE_COMMAND} -DFOWTSIM=$<TARGET_FILE:fowtsim> -DVERSION=${PROJECT_VERSION}
+         -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/version_test
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake)
