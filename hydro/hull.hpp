@@ -130,15 +130,6 @@ class Hull {
   };
 
   MemberGeometry placed(const MemberData& m, const RigidMotion& pose) const;
-  /// The parts of evaluate (hull.cpp), each for one member.
-  struct EvalContext;
-  struct MemberSums;
-  double water_level(const EvalContext& c, std::size_t im, const MemberGeometry& g) const;
-  void add_strip_loads(const EvalContext& c, const MemberData& m, const MemberGeometry& g, double level, double w0,
-                       double w1, MemberSums& sums, Mat6& A) const;
-  void add_end_loads(const EvalContext& c, std::size_t im, const MemberGeometry& g, double level, MemberSums& sums,
-                     Mat6& A) const;
-  Wrench wave_buoyancy(const RigidMotion& body, const MemberGeometry& g, double level) const;
   /// A strip's transverse added-mass tensor per unit length at the placed geometry g [kg/m].
   static Mat3 unit_added_mass(const MemberData& m, const MemberGeometry& g);
   /// The buoyancy stiffness (linearise's) of members [first, last) alone, about the pose.
