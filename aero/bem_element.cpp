@@ -332,10 +332,9 @@ bool scan_circle(const Residual& R, double phi, Bracket& b) {
 /// The bracket of the root to take: near the warm-start guess, else (nearly axial inflow) near the
 /// undisturbed angle, else Ning's brackets, else a scan of the circle.
 template <class Residual>
-bool find_bracket(const Residual& R, const ElementInflow& v, double phi, const BemOptions& opt,
+bool find_bracket(const Residual& R, const ElementInflow& v, double vmag, double phi, const BemOptions& opt,
                   std::optional<double> phi_guess_rad, Bracket& b, ElementSolution& sol) {
   const bool vx_neg = v.vx_ms < 0.0, vy_neg = v.vy_ms < 0.0;
-  const double vmag = std::hypot(v.vx_ms, v.vy_ms);
   bool found = false;
   // Warm start: the sign change nearest the guess, in the guess's open half-circle.
   const double p = phi_guess_rad ? mirror_phi(*phi_guess_rad, vx_neg, vy_neg) : 0.0;
@@ -419,9 +418,8 @@ void take_root(const Residual& R, const Bracket& b, const ElementGeometry& g, co
 /// moving through still air). There the correction is faded out smoothly (weight 1 for
 /// chi0 <= 60 deg and Vx >= 0.1 |V|, 0 at chi0 = 90 deg or Vx = 0), so that the loads stay
 /// continuous in the motion: an on/off switch made implicit steps of parked rotors fail.
-void correct_skew(const ElementGeometry& g, const ElementInflow& v, const BemOptions& opt, const ElementSolution& sol,
-                  double& phi, double& a, double ap) {
-  const double vmag = std::hypot(v.vx_ms, v.vy_ms);
+void correct_skew(const ElementGeometry& g, const ElementInflow& v, double vmag, const BemOptions& opt,
+                  const ElementSolution& sol, double& phi, double& a, double ap) {
   const double vx_share = vmag > 0.0 ? v.vx_ms / vmag : 0.0;
   const double w_skew = smooth_fade((0.5 * kPi - v.skew_rad) / (kPi / 6.0)) * smooth_fade(vx_share / 0.1);
   if (opt.skew_correction && w_skew > 0.0 && v.skew_rad > 0.0 &&
@@ -437,9 +435,8 @@ void correct_skew(const ElementGeometry& g, const ElementInflow& v, const BemOpt
 }
 
 /// The section's coefficients, loss factor and relative speed at the solved inflow.
-void section_loads(const ElementGeometry& g, const ElementInflow& v, const AirfoilPolar& af, const BemOptions& opt,
-                   double phi, double a, double ap, ElementSolution& sol) {
-  const double vmag = std::hypot(v.vx_ms, v.vy_ms);
+void section_loads(const ElementGeometry& g, const ElementInflow& v, double vmag, const AirfoilPolar& af,
+                   const BemOptions& opt, double phi, double a, double ap, ElementSolution& sol) {
   sol.phi_rad = phi;
   sol.a = a;
   sol.ap = ap;
@@ -477,11 +474,11 @@ ElementSolution solve_element(const ElementGeometry& g, const ElementInflow& v, 
   if (solve) {
     auto R = [&](double p) { return implied(p, g, v, af, opt).residual; };
     Bracket b;
-    if (find_bracket(R, v, phi, opt, phi_guess_rad, b, sol)) take_root(R, b, g, v, af, opt, phi, a, ap, sol);
+    if (find_bracket(R, v, vmag, phi, opt, phi_guess_rad, b, sol)) take_root(R, b, g, v, af, opt, phi, a, ap, sol);
     else sol.region = BemRegion::not_converged;
-    correct_skew(g, v, opt, sol, phi, a, ap);
+    correct_skew(g, v, vmag, opt, sol, phi, a, ap);
   }
-  section_loads(g, v, af, opt, phi, a, ap, sol);
+  section_loads(g, v, vmag, af, opt, phi, a, ap, sol);
   return sol;
 }
 
