@@ -34,10 +34,6 @@ double wave_table_step(const std::vector<hydro::WaveComponent>& components) {
   return wmax > 0.0 ? std::min(0.25, 2.0 * kPi / wmax / 10.0) : 1.0;
 }
 
-namespace {
-
-/// The platform's pose at the start of a run as the case gives it (the lines' initial shape, the
-/// strips' positions for the kinematics table).
 RigidMotion initial_pose(const SystemDefinition& def) {
   const Vec6& d = def.sim.initial_displacement;
   RigidMotion pose;
@@ -45,6 +41,12 @@ RigidMotion initial_pose(const SystemDefinition& def) {
   pose.orientation = rotation_from_euler(d(3), d(4), d(5));
   return pose;
 }
+
+mooring::MooringEnvironment mooring_environment(const SystemDefinition& def) {
+  return {def.sea.density_kgm3, def.sea.gravity_ms2, def.sea.depth_m};
+}
+
+namespace {
 
 std::shared_ptr<const hydro::WaveKinematicsCache> kinematics_table(const SystemDefinition& def, const hydro::Hull& hull,
                                                                    const hydro::WaveField& field) {
@@ -60,7 +62,7 @@ std::shared_ptr<const hydro::WaveKinematicsCache> kinematics_table(const SystemD
 struct MakeMooring {
   const SystemDefinition& def;
   const std::shared_ptr<const hydro::WaveField>& waves;
-  mooring::MooringEnvironment env() const { return {def.sea.density_kgm3, def.sea.gravity_ms2, def.sea.depth_m}; }
+  mooring::MooringEnvironment env() const { return mooring_environment(def); }
 
   std::unique_ptr<mooring::MooringModel> operator()(std::monostate) const { return nullptr; }
   std::unique_ptr<mooring::MooringModel> operator()(const mooring::LinearMooringDefinition& d) const {

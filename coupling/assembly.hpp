@@ -35,6 +35,13 @@ System build_system(const SystemDefinition& def, const BuildOptions& options = {
 std::unique_ptr<mooring::MooringModel> build_mooring(const SystemDefinition& def,
                                                      std::shared_ptr<const hydro::WaveField> waves = nullptr);
 
+/// The platform's pose at the start of a run as the case gives it (its initial displacement): the
+/// lines' initial shape, the strips' positions for the kinematics table.
+RigidMotion initial_pose(const SystemDefinition& def);
+
+/// What the mooring sees of the sea (mooring/ does not include hydro/).
+mooring::MooringEnvironment mooring_environment(const SystemDefinition& def);
+
 /// Whether the hull reads the incident waves of a sea of `n_components` from a table (HydroDyn
 /// WaveDisp = 0: `simulation.wave_kinematics: cached`, or automatic with more than 4 components)
 /// or sums them at each strip's position.

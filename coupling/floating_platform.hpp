@@ -115,8 +115,6 @@ class FloatingPlatform : public SecondOrderSystem {
   structure::RigidBody& body() { return body_; }
   const structure::RigidBody& body() const { return body_; }
   const hydro::WaveField& waves() const { return *waves_; }
-  const std::shared_ptr<const hydro::WaveField>& wave_field() const { return waves_; }
-  const Ramp& ramp() const { return ramp_; }
 
   /// Calm water: no waves whatever the time, the current at its full (unramped) speed; for the
   /// static equilibrium before a run and the linearisation about it.

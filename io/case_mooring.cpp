@@ -278,7 +278,7 @@ mooring::MooringLine read_line(const Node& l, const LineReader& reader, const Li
 
 void read_mooring(const Node& n, coupling::SystemDefinition& sys, const CaseContext& ctx) {
   const std::string model = n.choice("model", {"none", "quasi_static", "lumped_mass", "linear"}, "");
-  const mooring::MooringEnvironment env{sys.sea.density_kgm3, sys.sea.gravity_ms2, sys.sea.depth_m};
+  const mooring::MooringEnvironment env = coupling::mooring_environment(sys);
   if (model == "none") {
     n.allow_only({"model"});
     return;
@@ -297,9 +297,7 @@ void read_mooring(const Node& n, coupling::SystemDefinition& sys, const CaseCont
   std::vector<std::string> type_names;
   for (const auto& kv : types) type_names.push_back(kv.first);
   const Vec6 d_init = sys.sim.initial_displacement;
-  RigidMotion pose0;
-  pose0.position_m = d_init.head<3>();
-  pose0.orientation = rotation_from_euler(d_init(3), d_init(4), d_init(5));
+  const RigidMotion pose0 = coupling::initial_pose(sys);
   const bool env_ok = std::isfinite(env.depth_m) && env.depth_m > 0.0 && std::isfinite(env.water_density_kgm3) &&
                       env.water_density_kgm3 > 0.0 && std::isfinite(env.gravity_ms2) && env.gravity_ms2 > 0.0 &&
                       d_init.allFinite();
