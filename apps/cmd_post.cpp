@@ -34,6 +34,7 @@
 #include "io/output_file.hpp"
 #include "post/peaks.hpp"
 #include "apps/plot_runner.hpp"
+#include "apps/post_channels.hpp"
 #include "post/statistics.hpp"
 #include "post/transfer_function.hpp"
 #include "post/welch.hpp"
@@ -61,18 +62,6 @@ struct PostArgs {
   std::optional<post::FrequencyBand> band;
   std::vector<std::string> compare;  ///< rao --compare: other RAO tables overlaid on the plot
 };
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto b = item.find_first_not_of(" \t");
-    if (b == std::string::npos) continue;
-    out.push_back(item.substr(b, item.find_last_not_of(" \t") - b + 1));
-  }
-  return out;
-}
 
 /// RUN.out and the options every post-processing command takes: the time window and the channels
 /// (`default_channels`: which ones without -c, for the help).
@@ -112,43 +101,13 @@ void check_post_args(PostArgs& a) {
   if (!a.compare.empty()) a.plot = true;
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
-/// Column of channel `name`: exact match, else a unique case-insensitive one (OpenFAST's channel names
-/// are case-insensitive). Unknown: InputError with the closest names.
 std::size_t channel_index(const io::OutTable& t, const std::string& name, const PostArgs& a) {
-  const int exact = t.index(name);
-  if (exact >= 0) return static_cast<std::size_t>(exact);
-  std::vector<std::size_t> ci;
-  for (std::size_t i = 0; i < t.names.size(); ++i)
-    if (lower(t.names[i]) == lower(name)) ci.push_back(i);
-  if (ci.size() == 1) return ci[0];
-  std::vector<std::pair<std::size_t, std::string>> ranked;
-  for (const auto& n : t.names) ranked.emplace_back(edit_distance(lower(name), lower(n)), n);
-  std::stable_sort(ranked.begin(), ranked.end(),
-                   [](const auto& x, const auto& y) { return x.first < y.first; });
-  std::string msg = a.cmd + ": " + a.run_path + " has no channel '" + name + "'";
-  const std::string best = closest(name, t.names);
-  if (!best.empty()) msg += "; did you mean '" + best + "'?";
-  msg += "\n  closest channels:";
-  for (std::size_t i = 0; i < std::min<std::size_t>(5, ranked.size()); ++i) msg += " " + ranked[i].second;
-  msg += "\n  (" + std::to_string(t.names.size()) + " channels in the file)";
-  throw InputError(msg);
+  return apps::channel_index(t, name, a.cmd, a.run_path);
 }
 
 std::vector<std::size_t> channel_list(const io::OutTable& t, const std::vector<std::string>& names,
                                       const PostArgs& a) {
-  std::vector<std::size_t> out;
-  if (names.empty()) {
-    for (std::size_t i = 1; i < t.names.size(); ++i) out.push_back(i);
-  } else {
-    for (const auto& n : names) out.push_back(channel_index(t, n, a));
-  }
-  if (out.empty()) throw InputError(a.cmd + ": " + a.run_path + " has no channel besides Time");
-  return out;
+  return apps::channel_list(t, names, a.cmd, a.run_path);
 }
 
 /// A unit as a factor of a compound unit: "m" stays, "m/s" becomes "(m/s)", dimensionless becomes "1".

@@ -25,5 +25,6 @@ Action add_sweep(CLI::App& cli);
 Action add_stats(CLI::App& cli);
 Action add_psd(CLI::App& cli);
 Action add_rao(CLI::App& cli);
+Action add_fatigue(CLI::App& cli);  // apps/cmd_fatigue.cpp
 
 }  // namespace fowt::apps

@@ -95,3 +95,13 @@ endif()
 # (tests/docs/tutorial_test.sh).
 add_test(NAME Docs.Tutorial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/tutorial_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(Docs.Tutorial PROPERTIES TIMEOUT 600)
+# post: `fowtsim fatigue` against a separately written four-point rainflow count in pure Python
+# (tests/post/fatigue_reference.py), to 1e-9.
+if(NOT Python3_EXECUTABLE)
+  find_program(Python3_EXECUTABLE python3)
+endif()
+if(Python3_EXECUTABLE)
+  add_test(NAME Post.FatigueAgainstFourPointCount
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/post/fatigue_reference.py $<TARGET_FILE:fowtsim>
+                   ${CMAKE_CURRENT_BINARY_DIR}/fatigue_reference)
+endif()
