@@ -4,6 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include "aero/steady_wind.hpp"
 #include "core/error.hpp"
@@ -150,90 +153,210 @@ void Simulation::write_row(OutputSink& sink, const DynamicState& s, std::vector<
   sink.row(row);
 }
 
-RunSummary Simulation::run(OutputSink& sink, const std::function<void(double)>& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+/// The loop's state between steps: the integrator (HHT or ARKODE), the state reached, the counters.
+struct Simulation::Stepper {
+  std::variant<std::monostate, HhtIntegrator, ArkodeIntegrator> integ;
+  DynamicState s;
+  OutputSink* sink = nullptr;
+  std::vector<double> row;
   RunSummary sum;
-  sum.wave_setup_wall_s = wave_setup_wall_s_;
+  std::chrono::steady_clock::time_point t0;
+  long n = 0;  ///< steps taken
+  long n_steps = 0;
+  int dec = 1;
+  std::size_t n_events = 0, n_flood_events = 0;
+  bool over = false, finished = false;
+
+  void step(double h) {
+    std::visit([&](auto& i) {
+      if constexpr (!std::is_same_v<std::decay_t<decltype(i)>, std::monostate>) i.step(s, h);
+    }, integ);
+  }
+  IntegratorStats stats() const {
+    return std::visit([](const auto& i) -> IntegratorStats {
+      if constexpr (std::is_same_v<std::decay_t<decltype(i)>, std::monostate>) return {};
+      else return i.stats();
+    }, integ);
+  }
+};
+
+Simulation::~Simulation() = default;
+
+bool Simulation::done() const { return stepper_ && stepper_->over; }
+double Simulation::time_s() const { return stepper_ ? stepper_->s.t_s : 0.0; }
+
+const DynamicState& Simulation::state() const {
+  if (!stepper_) throw std::logic_error("Simulation::state: not started");
+  return stepper_->s;
+}
+
+void Simulation::channel_values(std::vector<double>& out) {
+  if (!stepper_) throw std::logic_error("Simulation::channel_values: not started");
+  const DynamicState& s = stepper_->s;
+  platform_->evaluate(s.t_s, s.q, s.v, M_, F_);
+  const PlatformSnapshot& snap = platform_->snapshot();
+  out.resize(channels_.size());
+  for (std::size_t i = 0; i < channels_.size(); ++i) out[i] = channels_[i].value(snap, s.a);
+}
+
+void Simulation::override_torque(std::optional<double> torque) {
+  if (!platform_->rotor()) throw InputError("override of the generator torque: the case has no rotor");
+  if (torque && !std::isfinite(*torque)) throw InputError("override of the generator torque: not a finite number");
+  torque_override_ = torque;
+  apply_overrides();
+}
+
+void Simulation::override_pitch(std::optional<BladePitch> pitch) {
+  if (!platform_->rotor()) throw InputError("override of the blade pitch: the case has no rotor");
+  if (pitch)
+    for (double p : *pitch)
+      if (!std::isfinite(p)) throw InputError("override of the blade pitch: not a finite number");
+  pitch_override_ = pitch;
+  apply_overrides();
+}
+
+void Simulation::apply_overrides() {
+  RotorCoupling* rc = platform_->rotor();
+  if (!rc || (!torque_override_ && !pitch_override_)) return;
+  rc->set_demands(torque_override_.value_or(rc->gen_torque_Nm()), pitch_override_.value_or(rc->pitch_rad()),
+                  rc->brake_on());
+}
+
+void Simulation::start(OutputSink* sink) {
+  if (stepper_) throw std::logic_error("Simulation::start: already started");
+  stepper_ = std::make_unique<Stepper>();
+  Stepper& st = *stepper_;
+  st.t0 = std::chrono::steady_clock::now();
+  st.sum.wave_setup_wall_s = wave_setup_wall_s_;
+  st.sink = sink;
   std::vector<ChannelInfo> info;
   for (const auto& c : channels_) info.push_back(c.info);
-  sink.begin(info);
-  std::vector<double> row(channels_.size());
-
-  DynamicState s = initial_state();
+  if (sink) sink->begin(info);
+  st.row.resize(channels_.size());
+  st.s = initial_state();
   const double dt = def_.sim.dt_s;
-  const long n_steps = static_cast<long>(std::llround(def_.sim.t_end_s / dt));
-  const int dec = std::max(1, def_.out.decimation);
-  std::size_t n_events = 0;
-
-  auto hub_wind = [&]() { return platform_->snapshot().rotor.hub_wind_ms; };
-  auto rotor_speed = [&]() { return platform_->rotor() ? s.v(platform_->rotor_vel_index()) : 0.0; };
-  auto loop = [&](auto& integ) {
+  st.n_steps = static_cast<long>(std::llround(def_.sim.t_end_s / dt));
+  st.dec = std::max(1, def_.out.decimation);
+  if (def_.sim.integrator == IntegratorKind::hht) st.integ.emplace<HhtIntegrator>(*platform_, def_.sim.hht);
+  else st.integ.emplace<ArkodeIntegrator>(*platform_, def_.sim.arkode);
+  DynamicState& s = st.s;
+  try {
     if (control_) {
       platform_->evaluate(s.t_s, s.q, s.v, M_, F_);
-      control_->start(s.t_s, rotor_speed(), hub_wind());
+      control_->start(s.t_s, platform_->rotor() ? s.v(platform_->rotor_vel_index()) : 0.0,
+                      platform_->snapshot().rotor.hub_wind_ms);
     }
-    integ.initialise(s);
+    apply_overrides();
+    std::visit([&](auto& i) {
+      if constexpr (!std::is_same_v<std::decay_t<decltype(i)>, std::monostate>) i.initialise(s);
+    }, st.integ);
     platform_->begin_run(s.t_s, s.q, s.v);
-    write_row(sink, s, row);
-    std::size_t n_flood_events = 0;
-    auto log = [&](RunEvent e) {
-      std::ostringstream o;
-      o << "t = " << e.time_s << " s: " << e.detail;
-      sum.events.push_back(o.str());
-      sum.event_log.push_back(std::move(e));
-      if (on_event_) on_event_(sum.events.back());
-    };
-    for (long n = 1; n <= n_steps; ++n) {
-      const double t_target = n * dt;
-      integ.step(s, t_target - s.t_s);
-      s.t_s = t_target;  // no drift of the output time grid
-      platform_->accept_step(s.t_s, s.q, s.v);
-      if (control_)
-        if (auto e = control_->after_step(s.t_s, rotor_speed(), hub_wind(), s.q(platform_->rotor_pos_index()))) {
-          sum.events.push_back(*e);
-          sum.event_log.push_back({s.t_s, "controller", *e});
-          if (on_event_) on_event_(*e);
-        }
-      if (const mooring::MooringModel* m = platform_->mooring(); m && m->events().size() > n_events) {
-        for (; n_events < m->events().size(); ++n_events) {
-          const mooring::LineEvent& e = m->events()[n_events];
-          log({e.time_s, "line_break",
-               "mooring line " + std::to_string(e.line + 1) + " broke (" +
-                   (e.cause == mooring::LineEvent::Cause::time ? "at its break time" : "tension above its breaking strength") +
-                   ", fairlead tension " + std::to_string(e.tension_N) + " N)"});
-        }
-      }
-      if (const FloodingCoupling* f = platform_->flooding())
-        for (; n_flood_events < f->events().size(); ++n_flood_events) log(f->events()[n_flood_events]);
-      if (platform_->run_ended()) {  // a capsize: the run's result, not a failure
-        write_row(sink, s, row);
-        sum.ended_by = sum.events.empty() ? "ended" : sum.events.back();
-        break;
-      }
-      for (int i = 0; i < s.v.size(); ++i)
-        if (!std::isfinite(s.v(i))) throw NumericalError("non-finite velocity at t = " + std::to_string(s.t_s) + " s");
-      if (n % dec == 0) write_row(sink, s, row);
-      if (progress && n % 200 == 0) progress(static_cast<double>(n) / static_cast<double>(n_steps));
-    }
-    sum.stats = integ.stats();
-    if (control_) control_->finish(s.t_s, rotor_speed(), hub_wind());
-  };
-  try {
-    if (def_.sim.integrator == IntegratorKind::hht) {
-      HhtIntegrator integ(*platform_, def_.sim.hht);
-      loop(integ);
-    } else {
-      ArkodeIntegrator integ(*platform_, def_.sim.arkode);
-      loop(integ);
-    }
+    if (sink) write_row(*sink, s, st.row);
   } catch (const NumericalError&) {
-    sink.flush();
+    st.over = true;
+    if (sink) sink->flush();
     throw;
   }
-  sink.flush();
+}
+
+void Simulation::after_step(Stepper& st) {
+  DynamicState& s = st.s;
+  auto log = [&](RunEvent e) {
+    std::ostringstream o;
+    o << "t = " << e.time_s << " s: " << e.detail;
+    st.sum.events.push_back(o.str());
+    st.sum.event_log.push_back(std::move(e));
+    if (on_event_) on_event_(st.sum.events.back());
+  };
+  if (control_) {
+    const double omega = platform_->rotor() ? s.v(platform_->rotor_vel_index()) : 0.0;
+    if (auto e = control_->after_step(s.t_s, omega, platform_->snapshot().rotor.hub_wind_ms,
+                                      s.q(platform_->rotor_pos_index()))) {
+      st.sum.events.push_back(*e);
+      st.sum.event_log.push_back({s.t_s, "controller", *e});
+      if (on_event_) on_event_(*e);
+    }
+    apply_overrides();
+  }
+  if (const mooring::MooringModel* m = platform_->mooring(); m && m->events().size() > st.n_events) {
+    for (; st.n_events < m->events().size(); ++st.n_events) {
+      const mooring::LineEvent& e = m->events()[st.n_events];
+      log({e.time_s, "line_break",
+           "mooring line " + std::to_string(e.line + 1) + " broke (" +
+               (e.cause == mooring::LineEvent::Cause::time ? "at its break time" : "tension above its breaking strength") +
+               ", fairlead tension " + std::to_string(e.tension_N) + " N)"});
+    }
+  }
+  if (const FloodingCoupling* f = platform_->flooding())
+    for (; st.n_flood_events < f->events().size(); ++st.n_flood_events) log(f->events()[st.n_flood_events]);
+}
+
+bool Simulation::step() {
+  if (!stepper_) start();
+  Stepper& st = *stepper_;
+  if (st.over) return false;
+  if (st.n >= st.n_steps) {
+    st.over = true;
+    return false;
+  }
+  DynamicState& s = st.s;
+  try {
+    const long n = ++st.n;
+    const double t_target = n * def_.sim.dt_s;
+    st.step(t_target - s.t_s);
+    s.t_s = t_target;  // no drift of the output time grid
+    platform_->accept_step(s.t_s, s.q, s.v);
+    after_step(st);
+    if (platform_->run_ended()) {  // a capsize: the run's result, not a failure
+      if (st.sink) write_row(*st.sink, s, st.row);
+      st.sum.ended_by = st.sum.events.empty() ? "ended" : st.sum.events.back();
+      st.over = true;
+      return false;
+    }
+    for (int i = 0; i < s.v.size(); ++i)
+      if (!std::isfinite(s.v(i))) throw NumericalError("non-finite velocity at t = " + std::to_string(s.t_s) + " s");
+    if (st.sink && n % st.dec == 0) write_row(*st.sink, s, st.row);
+  } catch (const NumericalError&) {
+    st.over = true;
+    if (st.sink) st.sink->flush();
+    throw;
+  }
+  if (st.n >= st.n_steps) st.over = true;
+  return true;
+}
+
+bool Simulation::advance_to(double t_s) {
+  if (!stepper_) start();
+  // On the step grid: the first step time at or after t_s (within round-off of a grid point).
+  const double dt = def_.sim.dt_s;
+  while (!stepper_->over && stepper_->s.t_s < t_s - 1e-9 * dt) step();
+  return !stepper_->over;
+}
+
+RunSummary Simulation::finish() {
+  if (!stepper_) throw std::logic_error("Simulation::finish: not started");
+  Stepper& st = *stepper_;
+  if (st.finished) throw std::logic_error("Simulation::finish: already finished");
+  st.finished = true;
+  st.over = true;
+  st.sum.stats = st.stats();
+  const DynamicState& s = st.s;
+  if (control_)
+    control_->finish(s.t_s, platform_->rotor() ? s.v(platform_->rotor_vel_index()) : 0.0,
+                     platform_->snapshot().rotor.hub_wind_ms);
+  if (st.sink) st.sink->flush();
+  st.sum.t_reached_s = s.t_s;
+  st.sum.wall_s = seconds_since(st.t0);
+  return st.sum;
+}
+
+RunSummary Simulation::run(OutputSink& sink, const std::function<void(double)>& progress) {
+  start(&sink);
+  const long n_steps = stepper_->n_steps;
+  while (step())
+    if (progress && stepper_->n % 200 == 0) progress(static_cast<double>(stepper_->n) / static_cast<double>(n_steps));
+  RunSummary sum = finish();
   if (progress) progress(1.0);
-  sum.t_reached_s = s.t_s;
-  sum.wall_s = seconds_since(t0);
   return sum;
 }
 

@@ -4,6 +4,7 @@
 #include "analysis/coupling_types.hpp"
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,14 +31,45 @@ class Simulation {
  public:
   /// Builds and validates every model (throws InputError).
   explicit Simulation(const SystemDefinition& def);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   FloatingPlatform& platform() { return *platform_; }
   const std::vector<Channel>& channels() const { return channels_; }
 
   /// Integrates from 0 to t_end, sending a row to `sink` every `decimation` steps. `progress`
   /// (optional) is called with the fraction done. A NumericalError is rethrown after the rows so
-  /// far are flushed.
+  /// far are flushed. The same as start(&sink), step() until it returns false, finish().
   RunSummary run(OutputSink& sink, const std::function<void(double)>& progress = {});
+
+  // Step by step (co-simulation, a controller outside, a debugger): start() once, then step() or
+  // advance_to(t), reading the state and channels between steps, then finish().
+
+  /// The initial state set up, the controller started and the first row sent to `sink` (optional:
+  /// without one no rows are kept). Throws std::logic_error when already started.
+  void start(OutputSink* sink = nullptr);
+  /// One step of the case's dt (the row every `decimation` steps to the sink). Returns false, and
+  /// does nothing, once the run is over: t_end reached or a capsize (summary().ended_by). A
+  /// NumericalError leaves the run over, the rows so far flushed. Starts first if needed.
+  bool step();
+  /// Steps until the time is t_s or later (on the case's step grid), or the run is over; false then.
+  bool advance_to(double t_s);
+  /// Flushes the sink, calls the controller's last call, and returns the summary (once).
+  RunSummary finish();
+  bool started() const { return static_cast<bool>(stepper_); }
+  bool done() const;
+  double time_s() const;
+  /// The state reached (position q: 7 pose entries, tower modes, rotor azimuth; velocity v).
+  const DynamicState& state() const;
+  /// The channels' values at the state reached (evaluates the models there), one per channels().
+  void channel_values(std::vector<double>& out);
+
+  /// Demands held on the rotor from now on in place of the controller's (which keeps sampling but
+  /// is overridden), until cleared: generator torque [N m], blade pitches [rad]. InputError when
+  /// the case has no rotor or a value is not finite.
+  void override_torque(std::optional<double> gen_torque_Nm);
+  void override_pitch(std::optional<BladePitch> pitch_rad);
 
   /// Called with each event's description as it happens (the CLI logs them to stderr).
   void on_event(std::function<void(const std::string&)> f) { on_event_ = std::move(f); }
@@ -51,8 +83,12 @@ class Simulation {
   const std::optional<VecX>& equilibrium() const { return q_equilibrium_; }
 
  private:
+  struct Stepper;  // the integrator and the loop's counters (simulation.cpp)
+
   void write_row(OutputSink& sink, const DynamicState& s, std::vector<double>& row);
   void setup_rotor(const RigidMotion& pose0, std::unique_ptr<control::Controller> ctrl);
+  void after_step(Stepper& st);
+  void apply_overrides();
 
   SystemDefinition def_;
   std::unique_ptr<FloatingPlatform> platform_;
@@ -63,6 +99,9 @@ class Simulation {
   std::optional<SteadyOperatingPoint> start_op_;
   std::optional<VecX> q_equilibrium_;
   double start_rotor_speed_rads_ = 0.0;
+  std::optional<double> torque_override_;
+  std::optional<BladePitch> pitch_override_;
+  std::unique_ptr<Stepper> stepper_;
   MatX M_;  // output workspace (no allocation per row)
   VecX F_;
 };

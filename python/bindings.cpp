@@ -33,17 +33,13 @@
 #include "coupling/output_sink.hpp"
 #include "io/case_file.hpp"
 #include "io/openfast_out.hpp"
+#include "python/case_handle.hpp"
 
 namespace py = pybind11;
 
 namespace fowt::python {
 
 namespace {
-
-/// A loaded case: the definition and where it came from (the Python Model holds one).
-struct CaseHandle {
-  io::LoadedCase loaded;
-};
 
 CaseHandle load_path(const std::string& path, const std::vector<std::string>& overrides) {
   py::gil_scoped_release nogil;
@@ -55,59 +51,13 @@ CaseHandle load_text(const std::string& text, const std::string& name, const std
   return CaseHandle{io::load_case_text(text, name, overrides)};
 }
 
-/// The rows of a run, in memory: one column per channel.
-class MemorySink final : public coupling::OutputSink {
- public:
-  explicit MemorySink(std::size_t expected_rows) : expected_(expected_rows) {}
-  void begin(const std::vector<coupling::ChannelInfo>& channels) override {
-    info = channels;
-    columns.assign(channels.size(), {});
-    for (auto& c : columns) c.reserve(expected_);
-  }
-  void row(const std::vector<double>& values) override {
-    for (std::size_t i = 0; i < values.size() && i < columns.size(); ++i) columns[i].push_back(values[i]);
-  }
-  void flush() override {}
-
-  std::vector<coupling::ChannelInfo> info;
-  std::vector<std::vector<double>> columns;
-
- private:
-  std::size_t expected_;
-};
-
-/// The run's thread budget when Python gives none: as the CLI's (OMP_NUM_THREADS, else every core).
-int default_threads() {
-  if (const char* e = std::getenv("OMP_NUM_THREADS")) {
-    const int n = std::atoi(e);
-    if (n > 0) return n;
-  }
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
-
-py::array_t<double> to_array(const std::vector<double>& v) {
-  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
-  if (!v.empty()) std::memcpy(a.mutable_data(), v.data(), v.size() * sizeof(double));
-  return a;
-}
-
-py::array_t<double> to_array(const MatX& m) {
-  py::array_t<double> a({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())});
-  auto r = a.mutable_unchecked<2>();
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < m.cols(); ++j) r(i, j) = m(i, j);
-  return a;
-}
 
 /// Runs the case: (names, units, columns, summary). `progress` (None or a callable of the fraction
 /// done) is called with the GIL held; an exception it raises ends the run.
 py::tuple run_case(const CaseHandle& c, int threads, const py::object& progress) {
   coupling::SystemDefinition sys = c.loaded.system;
   sys.sim.threads = threads > 0 ? threads : default_threads();
-  const double steps = sys.sim.dt_s > 0 ? sys.sim.t_end_s / sys.sim.dt_s : 0.0;
-  const std::size_t rows =
-      std::isfinite(steps) && steps < 1e8 ? static_cast<std::size_t>(steps) / std::max(1, sys.out.decimation) + 2 : 0;
-  MemorySink sink(rows);
+  MemorySink sink(expected_rows(sys));
   std::function<void(double)> cb;
   if (!progress.is_none()) {
     cb = [&progress](double f) {
@@ -127,28 +77,7 @@ py::tuple run_case(const CaseHandle& c, int threads, const py::object& progress)
     units.append(sink.info[i].unit);
     cols.append(to_array(sink.columns[i]));
   }
-  py::dict sum;
-  sum["t_reached_s"] = s.t_reached_s;
-  sum["wall_s"] = s.wall_s;
-  sum["wave_setup_wall_s"] = s.wave_setup_wall_s;
-  sum["speed"] = s.wall_s > 0 ? s.t_reached_s / s.wall_s : 0.0;
-  sum["steps"] = s.stats.steps;
-  sum["newton_iterations"] = s.stats.newton_iterations;
-  sum["rejected_steps"] = s.stats.rejected;
-  sum["force_evaluations"] = s.stats.force_evaluations;
-  sum["tangent_evaluations"] = s.stats.tangent_evaluations;
-  sum["events"] = s.events;
-  py::list log;
-  for (const auto& e : s.event_log) {
-    py::dict d;
-    d["time_s"] = e.time_s;
-    d["kind"] = e.kind;
-    d["detail"] = e.detail;
-    log.append(d);
-  }
-  sum["event_log"] = log;
-  sum["ended_by"] = s.ended_by;
-  return py::make_tuple(names, units, cols, sum);
+  return py::make_tuple(names, units, cols, summary_dict(s));
 }
 
 py::tuple read_out(const std::string& path) {
@@ -262,6 +191,44 @@ py::dict linear(const CaseHandle& c) {
 
 }  // namespace
 
+int default_threads() {
+  if (const char* e = std::getenv("OMP_NUM_THREADS")) {
+    const int n = std::atoi(e);
+    if (n > 0) return n;
+  }
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+std::size_t expected_rows(const coupling::SystemDefinition& sys) {
+  const double steps = sys.sim.dt_s > 0 ? sys.sim.t_end_s / sys.sim.dt_s : 0.0;
+  return std::isfinite(steps) && steps < 1e8 ? static_cast<std::size_t>(steps) / std::max(1, sys.out.decimation) + 2 : 0;
+}
+
+py::dict summary_dict(const analysis::RunSummary& s) {
+  py::dict sum;
+  sum["t_reached_s"] = s.t_reached_s;
+  sum["wall_s"] = s.wall_s;
+  sum["wave_setup_wall_s"] = s.wave_setup_wall_s;
+  sum["speed"] = s.wall_s > 0 ? s.t_reached_s / s.wall_s : 0.0;
+  sum["steps"] = s.stats.steps;
+  sum["newton_iterations"] = s.stats.newton_iterations;
+  sum["rejected_steps"] = s.stats.rejected;
+  sum["force_evaluations"] = s.stats.force_evaluations;
+  sum["tangent_evaluations"] = s.stats.tangent_evaluations;
+  sum["events"] = s.events;
+  py::list log;
+  for (const auto& e : s.event_log) {
+    py::dict d;
+    d["time_s"] = e.time_s;
+    d["kind"] = e.kind;
+    d["detail"] = e.detail;
+    log.append(d);
+  }
+  sum["event_log"] = log;
+  sum["ended_by"] = s.ended_by;
+  return sum;
+}
+
 }  // namespace fowt::python
 
 PYBIND11_MODULE(_core, m) {
@@ -301,4 +268,5 @@ PYBIND11_MODULE(_core, m) {
   m.def("run", &run_case, py::arg("case"), py::arg("threads"), py::arg("progress"));
   m.def("read_out", &read_out, py::arg("path"));
   m.def("linear", &linear, py::arg("case"));
+  bind_simulation(m);
 }

@@ -24,8 +24,8 @@ __version__ = _core.__version__
 for _e in (Error, InputError, NumericalError):
     _e.__module__ = "fowtsim"  # shown as fowtsim.InputError in tracebacks
 del _e
-__all__ = ["Error", "InputError", "NumericalError", "Model", "Result", "load", "loads", "run", "read_out",
-           "linear", "__version__"]
+__all__ = ["Error", "InputError", "NumericalError", "Model", "Result", "Simulation", "load", "loads", "run",
+           "read_out", "linear", "__version__"]
 
 
 def _yaml(value, nested=False):
@@ -237,6 +237,92 @@ def run(model, t_end=None, dt=None, channels=None, threads=None, progress=None):
     case = m._reload(m._overrides + extra) if extra else m._case
     names, units, cols, summary = _core.run(case, int(threads or 0), progress)
     return Result(names, units, cols, summary)
+
+
+class Simulation:
+    """A run step by step, for co-simulation and controllers written in Python (docs/python.md).
+
+        sim = fowtsim.Simulation(model)          # built; the case's controller in charge
+        while sim.step():                         # one step of the case's dt; False once t_end is reached
+            w = sim.value("RotSpeed")             # any output channel at the state reached
+            sim.set_pitch(my_pitch(w))            # demands from Python from now on (rad; 1 or 3 values)
+        res = sim.finish()                        # the rows of the run as a Result (record=True)
+
+    The run is the same as fowtsim.run's until a demand is overridden: set_torque(Nm) and
+    set_pitch(rad) hold in place of the controller's demands (it keeps being sampled) until set to
+    None. q, v: the state (pose, tower modes, rotor azimuth; velocities); time, done.
+    """
+
+    def __init__(self, model, threads=None, record=True):
+        m = _model(model)
+        self._sim = _core.Simulation(m._case, int(threads or 0), bool(record))
+        self._names = list(self._sim.names)
+
+    def step(self, n=1):
+        """Takes n steps of the case's dt (fewer if the run ends); True while it can go on."""
+        return self._sim.step(int(n))
+
+    def advance_to(self, t):
+        """Steps to time t [s] (the first step time at or after it); True while the run can go on."""
+        return self._sim.advance_to(float(t))
+
+    @property
+    def time(self):
+        return self._sim.time
+
+    @property
+    def done(self):
+        return self._sim.done
+
+    @property
+    def names(self):
+        """The run's output channels (outputs.channels)."""
+        return list(self._names)
+
+    @property
+    def units(self):
+        return dict(zip(self._names, self._sim.units))
+
+    def values(self):
+        """The output channels at the state reached -> dict name -> float."""
+        return dict(zip(self._names, self._sim.values().tolist()))
+
+    def value(self, name):
+        """One output channel at the state reached (InputError if it is not among names)."""
+        return self._sim.value(str(name))
+
+    @property
+    def q(self):
+        """Position state: surge sway heave [m], the orientation quaternion (4), tower modes, azimuth [rad]."""
+        return self._sim.q
+
+    @property
+    def v(self):
+        """Velocity state: surge..heave rates [m/s], body angular velocity [rad/s], tower modes, rotor speed [rad/s]."""
+        return self._sim.v
+
+    def set_torque(self, torque):
+        """Holds the generator torque demand [N m] (None: back to the controller's)."""
+        self._sim.set_torque(None if torque is None else float(torque))
+
+    def set_pitch(self, pitch):
+        """Holds the blade pitch demand [rad]: one collective value or three (None: the controller's)."""
+        if pitch is None:
+            self._sim.set_pitch(None)
+        elif isinstance(pitch, numbers.Real):
+            self._sim.set_pitch([float(pitch)])
+        else:
+            self._sim.set_pitch([float(p) for p in pitch])
+
+    def finish(self):
+        """Ends the run (the controller's last call) -> Result of the rows so far (empty with record=False)."""
+        names, units, cols, summary = self._sim.finish()
+        if not cols:
+            return Result([], [], [], summary)
+        return Result(names, units, cols, summary)
+
+    def __repr__(self):
+        return f"fowtsim.Simulation(t = {self.time} s{', done' if self.done else ''})"
 
 
 def read_out(path):
