@@ -350,13 +350,22 @@ RunSummary Simulation::finish() {
   return st.sum;
 }
 
-RunSummary Simulation::run(OutputSink& sink, const std::function<void(double)>& progress) {
+RunSummary Simulation::run(OutputSink& sink, const std::function<void(double)>& progress,
+                           const std::function<bool()>& stop) {
   start(&sink);
   const long n_steps = stepper_->n_steps;
-  while (step())
+  bool interrupted = false;
+  while (step()) {
     if (progress && stepper_->n % 200 == 0) progress(static_cast<double>(stepper_->n) / static_cast<double>(n_steps));
+    // Asked on output steps only: an interrupted run ends on its last row (decimation's grid).
+    if (stop && !done() && stepper_->n % stepper_->dec == 0 && stop()) {
+      interrupted = true;
+      break;
+    }
+  }
   RunSummary sum = finish();
-  if (progress) progress(1.0);
+  sum.interrupted = interrupted;
+  if (progress && !interrupted) progress(1.0);
   return sum;
 }
 

@@ -25,6 +25,7 @@ struct RunSummary {
   std::vector<std::string> events;  ///< discrete events (line breaks ...), in order, with their time
   std::vector<RunEvent> event_log;  ///< the same, structured (for the events table)
   std::string ended_by;             ///< empty, or the event that ended the run early (capsize)
+  bool interrupted = false;         ///< run(): `stop` asked for the end before t_end
 };
 
 class Simulation {
@@ -40,8 +41,11 @@ class Simulation {
 
   /// Integrates from 0 to t_end, sending a row to `sink` every `decimation` steps. `progress`
   /// (optional) is called with the fraction done. A NumericalError is rethrown after the rows so
-  /// far are flushed. The same as start(&sink), step() until it returns false, finish().
-  RunSummary run(OutputSink& sink, const std::function<void(double)>& progress = {});
+  /// far are flushed. `stop` (optional), asked after every step that writes a row, ends the run
+  /// there when it returns true (RunSummary::interrupted; a signal, a wall-time limit). The same as start(&sink), step()
+  /// until it returns false or `stop` is true, finish().
+  RunSummary run(OutputSink& sink, const std::function<void(double)>& progress = {},
+                 const std::function<bool()>& stop = {});
 
   // Step by step (co-simulation, a controller outside, a debugger): start() once, then step() or
   // advance_to(t), reading the state and channels between steps, then finish().

@@ -13,6 +13,7 @@
 
 #include "apps/cli_options.hpp"
 #include "apps/commands.hpp"
+#include "apps/interrupt.hpp"
 #include "apps/thread_budget.hpp"
 #include "core/error.hpp"
 #include "analysis/simulation.hpp"
@@ -72,6 +73,7 @@ void write_summary(std::ostream& sum, const RunArgs& a, const io::LoadedCase& c,
       << "force_evaluations: " << s.stats.force_evaluations << "\n";
   for (const auto& e : s.events) sum << "event: " << e << "\n";
   if (!s.ended_by.empty()) sum << "ended_by: " << s.ended_by << "\n";
+  if (s.interrupted) sum << "interrupted: " << signal_name(interrupt_signal()) << " at t = " << s.t_reached_s << " s\n";
 }
 
 /// A small text file written whole under a temporary name, then renamed (io/output_file.hpp).
@@ -113,8 +115,10 @@ int run_case(const RunArgs& a) {
   const bool bar = !a.quiet && isatty(fileno(stderr));
   if (!a.quiet) sim.on_event([](const std::string& e) { std::fprintf(stderr, "\nfowtsim: event: %s\n", e.c_str()); });
   analysis::RunSummary s;
+  const InterruptGuard interrupts;  // Ctrl-C, SIGTERM: the run ends at the next step, its files whole
   try {
-    s = sim.run(writer, bar ? std::function<void(double)>(progress_bar) : std::function<void(double)>());
+    s = sim.run(writer, bar ? std::function<void(double)>(progress_bar) : std::function<void(double)>(),
+                [] { return interrupt_signal() != 0; });
   } catch (const NumericalError& e) {
     if (bar) std::fputc('\n', stderr);
     writer.close();
@@ -140,6 +144,13 @@ int run_case(const RunArgs& a) {
     });
   }
   if (!s.ended_by.empty() && !a.quiet) std::fprintf(stderr, "fowtsim: the run ended early: %s\n", s.ended_by.c_str());
+  if (s.interrupted) {
+    if (bar) std::fputc('\n', stderr);
+    const int sig = interrupt_signal();
+    std::fprintf(stderr, "fowtsim: interrupted (%s) at t = %g s: %s holds the rows up to then, %s says so\n",
+                 signal_name(sig), s.t_reached_s, out_path.c_str(), sum_path.c_str());
+    return 128 + sig;
+  }
   if (!a.quiet)
     std::fprintf(stderr, "fowtsim: %g s simulated in %.2f s wall (%.0fx real time) -> %s\n", s.t_reached_s, s.wall_s,
                  s.wall_s > 0 ? s.t_reached_s / s.wall_s : 0.0, out_path.c_str());

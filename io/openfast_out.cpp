@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,6 +21,9 @@ OpenFastOutWriter::OpenFastOutWriter(const std::string& path, std::vector<std::s
   errno = 0;
   f_ = std::fopen(path.c_str(), "w");
   if (!f_) throw InputError("cannot write " + path_ + ": " + os_error());
+  std::setvbuf(f_, nullptr, _IONBF, 0);  // write_pending() hands whole rows to the OS in one write
+  pending_.reserve(kChunkBytes + 4096);
+  last_write_ = std::chrono::steady_clock::now();
 }
 
 OpenFastOutWriter::~OpenFastOutWriter() {
@@ -38,6 +43,7 @@ void OpenFastOutWriter::check() {
 
 void OpenFastOutWriter::close() {
   if (!f_) return;
+  write_pending();
   errno = 0;
   if (std::fflush(f_) != 0) check();
   check();
@@ -47,34 +53,42 @@ void OpenFastOutWriter::close() {
 }
 
 void OpenFastOutWriter::begin(const std::vector<coupling::ChannelInfo>& channels) {
-  std::fputc('\n', f_);
-  for (const auto& t : title_) std::fprintf(f_, "%s\n", t.c_str());
-  std::fputc('\n', f_);
-  for (std::size_t i = 0; i < channels.size(); ++i)
-    std::fprintf(f_, "%s%s", i ? "\t" : "", channels[i].name.c_str());
-  std::fputc('\n', f_);
-  for (std::size_t i = 0; i < channels.size(); ++i)
-    std::fprintf(f_, "%s(%s)", i ? "\t" : "", channels[i].unit.c_str());
-  std::fputc('\n', f_);
-  check();
+  pending_ += '\n';
+  for (const auto& t : title_) pending_ += t + "\n";
+  pending_ += '\n';
+  for (std::size_t i = 0; i < channels.size(); ++i) pending_ += (i ? "\t" : "") + channels[i].name;
+  pending_ += '\n';
+  for (std::size_t i = 0; i < channels.size(); ++i) pending_ += (i ? "\t(" : "(") + channels[i].unit + ")";
+  pending_ += '\n';
+  write_pending();
 }
 
 void OpenFastOutWriter::row(const std::vector<double>& values) {
   if (!f_) check();
-  errno = 0;
+  char buf[400];  // %10.4f of any double fits (at most 309 digits before the point)
   for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i == 0) std::fprintf(f_, "%10.4f", values[i]);
-    else std::fprintf(f_, "\t%14.7E", values[i]);
+    const int n = i == 0 ? std::snprintf(buf, sizeof buf, "%10.4f", values[i])
+                         : std::snprintf(buf, sizeof buf, "\t%14.7E", values[i]);
+    pending_.append(buf, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof buf) - 1)));
   }
-  std::fputc('\n', f_);
-  if (std::ferror(f_)) check();
+  pending_ += '\n';
+  // Whole rows only reach the file, in one write each time: a run killed at any moment (SIGKILL)
+  // leaves rows that are all whole, at most about a second of them missing.
+  if (pending_.size() >= kChunkBytes || std::chrono::steady_clock::now() - last_write_ >= kMaxHold) write_pending();
+}
+
+void OpenFastOutWriter::write_pending() {
+  if (!f_) check();
+  errno = 0;
+  if (!pending_.empty() && std::fwrite(pending_.data(), 1, pending_.size(), f_) != pending_.size()) check();
+  pending_.clear();
+  last_write_ = std::chrono::steady_clock::now();
+  check();
 }
 
 void OpenFastOutWriter::flush() {
   if (!f_) return;
-  errno = 0;
-  std::fflush(f_);
-  check();
+  write_pending();
 }
 
 int OutTable::index(const std::string& name) const {

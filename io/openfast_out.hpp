@@ -2,6 +2,7 @@
 /// \file OpenFAST-style text time series (.out): free title lines, a row of channel names, a row
 /// of units in parentheses, then tab-separated rows, Time first (docs/conventions.md). pyDatView and
 /// openfast_toolbox read these files as they read OpenFAST's.
+#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -22,15 +23,23 @@ class OpenFastOutWriter : public coupling::OutputSink {
   OpenFastOutWriter& operator=(const OpenFastOutWriter&) = delete;
 
   void begin(const std::vector<coupling::ChannelInfo>& channels) override;
+  /// Formats the row; rows reach the file whole, at least every 64 KiB or second.
   void row(const std::vector<double>& values) override;
+  /// Writes the rows so far (checked: OutputError on a failed write).
   void flush() override;
   /// Flushes and closes the file (OutputError if that fails); the destructor closes it unchecked.
   void close();
 
  private:
   void check();  ///< OutputError if a write failed
+  void write_pending();  ///< the rows formatted so far to the file, in one write
+
+  static constexpr std::size_t kChunkBytes = 64 * 1024;
+  static constexpr std::chrono::seconds kMaxHold{1};
 
   std::FILE* f_ = nullptr;
+  std::string pending_;  ///< whole rows not yet written
+  std::chrono::steady_clock::time_point last_write_;
   std::vector<std::string> title_;
   std::string path_;
 };
