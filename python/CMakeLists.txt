@@ -17,7 +17,7 @@ foreach(lib ${FOWT_PY_LIBS})
   endif()
 endforeach()
 
-pybind11_add_module(fowtsim_python MODULE bindings.cpp simulation_binding.cpp)
+pybind11_add_module(fowtsim_python MODULE bindings.cpp simulation_binding.cpp case_dict.cpp)
 target_link_libraries(fowtsim_python PRIVATE fowt_io)
 set_target_properties(fowtsim_python PROPERTIES
   OUTPUT_NAME _core

@@ -269,4 +269,5 @@ PYBIND11_MODULE(_core, m) {
   m.def("read_out", &read_out, py::arg("path"));
   m.def("linear", &linear, py::arg("case"));
   bind_simulation(m);
+  bind_case_tree(m);
 }

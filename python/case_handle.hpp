@@ -71,5 +71,7 @@ pybind11::dict summary_dict(const analysis::RunSummary& s);
 
 /// fowtsim._core.Simulation (python/simulation_binding.cpp).
 void bind_simulation(pybind11::module_& m);
+/// fowtsim._core.case_tree (python/case_dict.cpp).
+void bind_case_tree(pybind11::module_& m);
 
 }  // namespace fowt::python

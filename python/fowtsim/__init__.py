@@ -118,6 +118,42 @@ class Model:
         self._overrides = ov
         return self
 
+    @classmethod
+    def from_dict(cls, d, base_dir=None, name="dict"):
+        """A model from Python data with the keys of the YAML case file (docs/case_format.md):
+        {"fowtsim": 1, "environment": {...}, "platform": {...}, ...}. Files it names (sections,
+        airfoils, WAMIT data ...) are found relative to `base_dir` (default: the current folder);
+        `name` stands for the file in messages. Raises InputError as load() does."""
+        if not isinstance(d, dict):
+            raise InputError(f"from_dict: expected a dict of the case's sections, got {type(d).__name__}")
+        import os
+        try:
+            text = _yaml(d)
+        except TypeError as e:
+            raise InputError(f"from_dict: {e}") from None
+        where = os.path.join(str(base_dir) if base_dir is not None else os.getcwd(), f"<{name}>")
+        return cls(_core.load_text(text, where, []), text=text, name=where)
+
+    def to_dict(self):
+        """The case as Python data, as written, with the overrides applied: the keys of the YAML
+        file, values as YAML reads them (numbers, bools, None, str, lists, dicts). A section kept in
+        its own file stays its file name unless an override reaches into it (then it is read in;
+        such a file must be in the case's folder). Model.from_dict(m.to_dict(), base_dir=<the case's
+        folder>) is the same model."""
+        if self._text is not None:
+            text, name = self._text, self._name
+        else:
+            with open(self._path, encoding="utf-8") as f:
+                text = f.read()
+            name = self._path
+        return _core.case_tree(text, name, self._overrides)
+
+    @property
+    def folder(self):
+        """The folder the case's relative file names are read from."""
+        import os
+        return os.path.dirname(os.path.abspath(self._path if self._path is not None else self._name))
+
     def copy(self):
         """An independent model with the same case and overrides."""
         return Model(self._case, self._path, self._text, self._name, self._overrides)
