@@ -17,8 +17,8 @@ foreach(lib ${FOWT_PY_LIBS})
   endif()
 endforeach()
 
-pybind11_add_module(fowtsim_python MODULE bindings.cpp simulation_binding.cpp case_dict.cpp)
-target_link_libraries(fowtsim_python PRIVATE fowt_io)
+pybind11_add_module(fowtsim_python MODULE bindings.cpp simulation_binding.cpp case_dict.cpp post_binding.cpp)
+target_link_libraries(fowtsim_python PRIVATE fowt_io fowt_post)
 set_target_properties(fowtsim_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/fowtsim)

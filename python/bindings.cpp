@@ -270,4 +270,5 @@ PYBIND11_MODULE(_core, m) {
   m.def("linear", &linear, py::arg("case"));
   bind_simulation(m);
   bind_case_tree(m);
+  bind_post(m);
 }

@@ -73,5 +73,7 @@ pybind11::dict summary_dict(const analysis::RunSummary& s);
 void bind_simulation(pybind11::module_& m);
 /// fowtsim._core.case_tree (python/case_dict.cpp).
 void bind_case_tree(pybind11::module_& m);
+/// fowtsim._core.rainflow, damage_equivalent_load (python/post_binding.cpp).
+void bind_post(pybind11::module_& m);
 
 }  // namespace fowt::python

@@ -25,7 +25,7 @@ for _e in (Error, InputError, NumericalError):
     _e.__module__ = "fowtsim"  # shown as fowtsim.InputError in tracebacks
 del _e
 __all__ = ["Error", "InputError", "NumericalError", "Model", "Result", "Simulation", "load", "loads", "run",
-           "read_out", "linear", "__version__"]
+           "read_out", "linear", "rainflow", "damage_equivalent_load", "__version__"]
 
 
 def _yaml(value, nested=False):
@@ -389,3 +389,19 @@ def linear(model):
     r["period_s"] = 2.0 * np.pi / r["omega_rads"]
     r["headings_deg"] = np.degrees(r["headings_rad"])
     return r
+
+
+def rainflow(x):
+    """Rainflow cycles of the series x (ASTM E1049-85 5.4.4, half cycles counted 0.5; the same count as
+    `fowtsim fatigue`) -> (ranges, means, counts), three numpy arrays in the order the cycles close."""
+    return _core.rainflow(x)
+
+
+def damage_equivalent_load(x, m, n_eq=None, duration=None, f_eq=1.0):
+    """The damage-equivalent load of the series x for Wöhler exponent m: (sum n S^m / n_eq)^(1/m).
+    n_eq: the equivalent cycles; or give the series' duration [s] for MLife's n_eq = f_eq duration."""
+    if n_eq is None:
+        if duration is None:
+            raise InputError("damage_equivalent_load: give n_eq, or the series' duration [s] (n_eq = f_eq duration)")
+        n_eq = float(f_eq) * float(duration)
+    return _core.damage_equivalent_load(x, float(m), float(n_eq))
