@@ -142,20 +142,7 @@ int run_fatigue(const FatigueArgs& a) {
       }
   }
 
-  if (a.output.empty()) {
-    errno = 0;
-    std::cout << csv.str() << std::flush;
-    if (!std::cout) throw OutputError("cannot write the standard output: " + io::os_error());
-  } else {
-    const fs::path p(a.output);
-    if (p.has_parent_path()) {
-      std::error_code ec;
-      fs::create_directories(p.parent_path(), ec);
-    }
-    std::ofstream f = io::open_output(p.string(), "fatigue");
-    f << csv.str();
-    io::close_output(f, p.string());
-  }
+  io::write_text(a.output, csv.str(), "fatigue");
   std::fprintf(stderr, "fowtsim fatigue: %zu record(s), %zu channel(s), m =", recs.size(), recs[0].channels.size());
   for (double m : ms) std::fprintf(stderr, " %g", m);
   std::fprintf(stderr, "%s -> %s\n", w.empty() ? "" : ", lifetime DEL", a.output.empty() ? "stdout" : a.output.c_str());

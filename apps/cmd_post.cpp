@@ -236,20 +236,11 @@ int run_stats(const PostArgs& a) {
   // Where the files go: -o FILE.csv, or stdout (and ./<run> for the extra files).
   std::vector<fs::path> written;
   fs::path base;
+  io::write_text(a.output, csv.str(), "stats");
   if (a.output.empty()) {
-    errno = 0;
-    std::cout << csv.str() << std::flush;
-    if (!std::cout) throw OutputError("cannot write the standard output: " + io::os_error());
     base = fs::path(".") / fs::path(a.run_path).stem();
   } else {
     const fs::path p(a.output);
-    if (p.has_parent_path()) {
-      std::error_code ec;
-      fs::create_directories(p.parent_path(), ec);
-    }
-    std::ofstream f = io::open_output(p.string(), "stats");
-    f << csv.str();
-    io::close_output(f, p.string());
     written.push_back(p);
     base = p.parent_path() / p.stem();
   }

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 
 #include "core/error.hpp"
 
@@ -46,6 +47,23 @@ void require_output_dir(const std::string& dir, const std::string& who) {
 
 void check_written(const std::ostream& f, const std::string& path) {
   if (!f) throw OutputError("cannot write " + path + ": " + os_error());
+}
+
+void write_text(const std::string& path, const std::string& text, const std::string& who) {
+  if (path.empty()) {
+    errno = 0;
+    std::cout << text << std::flush;
+    if (!std::cout) throw OutputError("cannot write the standard output: " + os_error());
+    return;
+  }
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(p.parent_path(), ec);  // a failure shows at the open, named
+  }
+  std::ofstream f = open_output(path, who);
+  f << text;
+  close_output(f, path);
 }
 
 void close_output(std::ofstream& f, const std::string& path) {

@@ -23,6 +23,10 @@ void require_output_dir(const std::string& dir, const std::string& who);
 /// Throws OutputError "cannot write PATH: <OS error>" if a write to `f` failed so far.
 void check_written(const std::ostream& f, const std::string& path);
 
+/// A whole table (`text`) to the file `path` (its folder created; "" = the standard output),
+/// checked: InputError if it cannot be created, OutputError if a write fails.
+void write_text(const std::string& path, const std::string& text, const std::string& who);
+
 /// Flushes and closes `f`; throws OutputError naming `path` and the OS error if any write, the flush
 /// or the close failed.
 void close_output(std::ofstream& f, const std::string& path);
