@@ -108,7 +108,8 @@ std::vector<DirectionBin> direction_bins(const DirectionalSpreading& s) {
 }
 
 double spectral_density(const WaveSystem& s, double w) {
-  if (s.kind == WaveKind::still || s.kind == WaveKind::regular || !(w > 0.0)) return 0.0;
+  if (s.kind == WaveKind::still || s.kind == WaveKind::regular || s.kind == WaveKind::elevation_series || !(w > 0.0))
+    return 0.0;
   const double w_hi = s.kind != WaveKind::white_noise && s.omega_max_rads == 0.0 ? 4.0 * peak_omega(s) : s.omega_max_rads;
   if (w < s.omega_min_rads || w > w_hi) return 0.0;
   switch (s.kind) {
@@ -144,6 +145,15 @@ std::vector<WaveComponent> discretise(const std::vector<WaveSystem>& systems, co
       bad(i, "height_m = " + std::to_string(s.height_m) + " m, expected a finite value >= 0");
     }
     if (!std::isfinite(s.direction_rad)) bad(i, "direction is not finite");
+    if (s.kind == WaveKind::elevation_series) {
+      if (!s.record) bad(i, "an elevation_series system without its record");
+      if (s.spreading.kind != SpreadingKind::none) bad(i, "an elevation record is long-crested; spreading does not apply");
+      const ElevationPlacement p{s.direction_rad, s.reference_x_m, s.reference_y_m, s.omega_min_rads, s.omega_max_rads,
+                                 s.time_offset_s};
+      const std::vector<WaveComponent> c = elevation_components(*s.record, p, env);
+      out.insert(out.end(), c.begin(), c.end());
+      continue;
+    }
     if (s.kind == WaveKind::regular && s.spreading.kind != SpreadingKind::none) {
       bad(i, "a regular wave has one direction; spreading applies to spectral systems only");
     }

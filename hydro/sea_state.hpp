@@ -1,15 +1,19 @@
 #pragma once
 /// \file A sea state description and its discretisation into wave components.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "hydro/elevation_record.hpp"
 #include "hydro/sea_environment.hpp"
 #include "hydro/wave_component.hpp"
 
 namespace fowt::hydro {
 
-enum class WaveKind { still, regular, jonswap, pierson_moskowitz, ittc, white_noise };
+/// elevation_series: a measured wave-elevation record at a reference point, long-crested along its
+/// direction (hydro/elevation_record.hpp; HydroDyn WaveMod 5).
+enum class WaveKind { still, regular, jonswap, pierson_moskowitz, ittc, white_noise, elevation_series };
 
 /// Directional spreading function D(dtheta) of a spectral system, dtheta = theta - theta0 the
 /// offset from the system's mean direction; the directional spectrum is S(omega) D(dtheta), with
@@ -59,6 +63,11 @@ struct WaveSystem {
   double direction_rad = 0.0;  ///< travel direction (docs/conventions.md)
   double phase_rad = 0.0;      ///< regular waves only
   DirectionalSpreading spreading;  ///< spectral systems only; none = unidirectional at direction_rad
+  /// elevation_series only: the record (omega_min/max_rads its cut-offs, 0 = none), the point it
+  /// was taken at, and the record time at simulation time 0 (from its first sample) [s].
+  std::shared_ptr<const ElevationRecord> record = nullptr;
+  double reference_x_m = 0.0, reference_y_m = 0.0;
+  double time_offset_s = 0.0;
 };
 
 /// How spectra are discretised.
@@ -74,10 +83,13 @@ struct Discretisation {
 /// DirectionalSpreading) with amplitude sqrt(2 S d_omega w_b), direction theta0 + offset_b and
 /// its own phase, drawn frequency by frequency, bin by bin (n_freq x N components; N = 1 gives
 /// the unidirectional components bit for bit).
+/// An elevation_series system gives elevation_components() of its record (its own frequency grid
+/// 2 pi j / (N dt), no phases drawn: the stream of the other systems is unchanged).
 /// One-sided spectral density S(omega) [m^2 s/rad] of a spectral system, continuous (the function
 /// `discretise` samples): JONSWAP (gamma 0 = default from Hs, Tp), Pierson-Moskowitz, ITTC, and
 /// white noise Hs^2/16 / (omega_max - omega_min) inside its band; zero outside the band
-/// [omega_min, omega_max] (omega_max 0 = 4 omega_p, as `discretise`); zero for regular waves and still water.
+/// [omega_min, omega_max] (omega_max 0 = 4 omega_p, as `discretise`); zero for regular waves, still water and an
+/// elevation record (no spectrum: the linear analyses see no sea from it).
 double spectral_density(const WaveSystem& s, double omega_rads);
 
 std::vector<WaveComponent> discretise(const std::vector<WaveSystem>& systems, const SeaEnvironment& env,

@@ -2,7 +2,9 @@
 #include <cmath>
 
 #include "core/format.hpp"
+#include "hydro/elevation_record.hpp"
 #include "io/case_sections.hpp"
+#include "io/wave_elevation_file.hpp"
 
 namespace fowt::io {
 
@@ -53,13 +55,52 @@ hydro::DirectionalSpreading read_spreading(const Node& w) {
   return sp;
 }
 
+/// `{type: elevation_series, file: ..., ...}` (docs/case_format.md, "Waves from a measured
+/// elevation"): the record read once (relative to the YAML file that names it), its placement.
+void read_elevation_series(const Node& w, hydro::WaveSystem& s) {
+  w.allow_only({"type", "file", "direction_deg", "reference_point", "time_column", "elevation_column", "channel",
+                "cutoff_hz", "time_offset"});
+  s.kind = hydro::WaveKind::elevation_series;
+  if (w.has("reference_point")) {
+    const auto p = w.numbers("reference_point");
+    if (p.size() != 2 || !std::isfinite(p[0]) || !std::isfinite(p[1])) {
+      w.error_at("reference_point", "expected [x, y] in metres (where the record was taken; default [0, 0])");
+    } else {
+      s.reference_x_m = p[0];
+      s.reference_y_m = p[1];
+    }
+  }
+  s.time_offset_s = w.number("time_offset", 0.0);
+  const bool by_channel = w.has("channel");
+  if (by_channel && (w.has("time_column") || w.has("elevation_column")))
+    w.error_at("channel", "give either `channel` (an OpenFAST .out channel) or time_column/elevation_column (a text "
+                          "file's columns), not both");
+  const long tc = w.integer("time_column", 1, 1, 1000), ec = w.integer("elevation_column", 2, 1, 1000);
+  if (!by_channel && tc == ec) w.error_at("elevation_column", "is the time column; expected another column");
+  const std::string channel = by_channel ? w.text("channel") : "";
+  if (!w.has("file")) {
+    w.error_at("file", "missing (required: the wave-elevation record, relative to this file)");
+    return;
+  }
+  const std::string given = w.text("file");
+  if (given.empty()) return;
+  const std::string path = w.relative_to_file(given);
+  try {
+    const ElevationSamples r = by_channel ? read_elevation_channel(path, channel)
+                                          : read_elevation_columns(path, static_cast<int>(tc), static_cast<int>(ec));
+    s.record = hydro::make_elevation_record(r.time_s, r.elevation_m, path, r.line);
+  } catch (const InputError& e) {
+    w.error_at(by_channel && std::string(e.what()).find("no channel") != std::string::npos ? "channel" : "file", e.what());
+  }
+}
+
 }  // namespace
 
 hydro::WaveSystem read_wave_system(const Node& w, double depth) {
   (void)depth;
   hydro::WaveSystem s;
   const std::string type =
-      w.choice("type", {"regular", "jonswap", "pierson_moskowitz", "ittc", "white_noise"}, "");
+      w.choice("type", {"regular", "jonswap", "pierson_moskowitz", "ittc", "white_noise", "elevation_series"}, "");
   const double dir = w.number("direction_deg", 0.0);
   if (std::abs(dir) > 360.0) w.error_at("direction_deg", "must be within [-360, 360] degrees");
   s.direction_rad = dir * kDegToRad;
@@ -102,13 +143,16 @@ hydro::WaveSystem read_wave_system(const Node& w, double depth) {
     s.height_m = w.positive("h13");
     s.period_s = w.positive("t1");
     band("cutoff_hz", false);
+  } else if (type == "elevation_series") {
+    read_elevation_series(w, s);
+    band("cutoff_hz", false);
   } else if (type == "white_noise") {
     w.allow_only({"type", "hs", "band_hz", "direction_deg", "spreading"});
     s.kind = hydro::WaveKind::white_noise;
     s.height_m = w.positive("hs");
     band("band_hz", true);
   }
-  if (type != "regular" && !type.empty()) {
+  if (type != "regular" && type != "elevation_series" && !type.empty()) {
     if (w.has("spreading")) s.spreading = read_spreading(w);
     else if (w.is_map() && w.raw()["spreading"])  // `spreading:` with no value
       w.error_at("spreading", "empty; expected a mapping such as {type: cos2s, s: 10, n_directions: 11}");
@@ -132,6 +176,31 @@ void check_wave_periods(const Node& n, const coupling::SystemDefinition& sys) {
       w.error_at("period", format_number(t) + " s is under two time steps (simulation.dt = " + format_number(dt) +
                                " s): the step cannot resolve the wave; give dt <= period / 20 or so");
   }
+}
+
+std::vector<std::string> wave_record_warnings(const Node& n, const coupling::SystemDefinition& sys) {
+  std::vector<std::string> out;
+  if (!n.has("waves") || !n.raw()["waves"].IsSequence()) return out;
+  const std::vector<Node> nodes = n.child("waves").sequence();
+  for (std::size_t i = 0; i < sys.waves.size() && i < nodes.size(); ++i) {
+    const hydro::WaveSystem& s = sys.waves[i];
+    if (s.kind != hydro::WaveKind::elevation_series || !s.record) continue;
+    const hydro::ElevationRecord& r = *s.record;
+    const std::string where = nodes[i].location("file") + ": " + nodes[i].key_path("file") + ": ";
+    const double span = sys.sim.t_end_s + s.time_offset_s;
+    if (std::isfinite(span) && span > r.length_s() * (1.0 + 1e-12))
+      out.push_back(where + "the run reaches record time " + format_number(span) + " s, past the record's " +
+                    format_number(r.length_s()) + " s (" + std::to_string(r.size()) + " samples x " +
+                    format_number(r.dt_s) + " s): beyond it the sea repeats the record from its start");
+    double var = 0.0;
+    for (double e : r.elevation_m) var += (e - r.mean_m()) * (e - r.mean_m());
+    const double sd = std::sqrt(var / static_cast<double>(r.size()));
+    if (std::abs(r.mean_m()) > 0.05 * sd && std::abs(r.mean_m()) > 1e-6)
+      out.push_back(where + "the record's mean, " + format_number(r.mean_m()) +
+                    " m, is dropped: the waves are about the still-water level (std of the record " +
+                    format_number(sd) + " m)");
+  }
+  return out;
 }
 
 void read_environment(const Node& n, coupling::SystemDefinition& sys) {

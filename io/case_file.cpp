@@ -194,6 +194,8 @@ LoadedCase load_case_text(const std::string& text, const std::string& name, cons
   if (auto s = section("simulation", true)) {
     read_simulation(*s, sys);
     if (env) check_wave_periods(*env, sys);
+    if (env)
+      for (std::string& w : wave_record_warnings(*env, sys)) out.warnings.push_back(std::move(w));
     // The run takes whole steps: a t_end between two of them ends at the nearer (as it always did;
     // now said).
     const double dt = sys.sim.dt_s, t_end = sys.sim.t_end_s;
