@@ -12,6 +12,10 @@ title: NREL 5 MW on the OC4 semi with WAMIT data in the r-test 5MW_OC4Semi_WSt_W
 # WvHiCOff (0.05 - 0.25 Hz) would leave 12 components of a 60 s record (1/60 Hz apart) and change
 # the elevation by up to 0.18 m (0.02 m inside 5-55 s); a cut at 1 Hz (cutoff_hz: [0, 1]) keeps 60
 # and is within 2 mm inside 5-55 s, 0.075 m at the ends (the record's ends differ by 0.11 m).
+# The components reach the record's Nyquist frequency (40 Hz), so the default kinematics-table step
+# (a tenth of the shortest period, 2.5 ms) would make a 460 MB table; `wave_cache_dt: 0.0125`, the
+# record's own step, keeps it at 100 MB (1.6 s of CPU for the run, against 0.75 s for the white-noise
+# case it replays); the table still holds the exact sums at its samples.
 environment:
   water_depth: 200
   water_density: 1025
@@ -36,6 +40,7 @@ mooring: oc4_mooring.yaml
 simulation:
   dt: 0.025
   t_end: 60
+  wave_cache_dt: 0.0125
   integrator: {type: hht, alpha: -0.05}
   initial: {surge: 5.0, pitch_deg: 1.9}
 outputs:

@@ -35,12 +35,12 @@ std::string case_with(const std::string& wave) {
          "outputs: {channels: [Time, Wave1Elev, PtfmHeave]}\n";
 }
 
-struct Run {
+struct CliRun {
   int status;
   std::string err;
 };
 
-Run run(const fs::path& dir, const std::string& wave) {
+CliRun run(const fs::path& dir, const std::string& wave) {
   const fs::path c = dir / "case.yaml";
   std::ofstream(c) << case_with(wave);
   const int rc = fowt::test::run_cli_split("run " + c.string() + " -o " + (dir / "out").string() + " --quiet",
@@ -57,19 +57,19 @@ TEST(ElevationSeriesCli, ARecordThatRunsAndOnesThatCannotBeRead) {
     for (int k = 0; k < 40; ++k) r << 0.1 * k << "\t" << 0.5 * std::cos(2.0 * 3.141592653589793 * k / 40.0) << "\n";
   }
   // The record read by its channel: the run succeeds (exit 0).
-  Run ok = run(dir, "{type: elevation_series, file: sea.out, channel: Wave1Elev}");
+  CliRun ok = run(dir, "{type: elevation_series, file: sea.out, channel: Wave1Elev}");
   EXPECT_EQ(ok.status, 0) << ok.err;
   EXPECT_TRUE(fs::exists(dir / "out" / "case.out")) << ok.err;
 
   // A missing file: exit 2, "case.yaml:6: environment.waves[0].file: ... nowhere.txt ...".
-  Run missing = run(dir, "{type: elevation_series, file: nowhere.txt}");
+  CliRun missing = run(dir, "{type: elevation_series, file: nowhere.txt}");
   EXPECT_EQ(missing.status, 2) << missing.err;
   EXPECT_NE(missing.err.find("case.yaml:6"), std::string::npos) << missing.err;
   EXPECT_NE(missing.err.find("environment.waves[0].file"), std::string::npos) << missing.err;
   EXPECT_NE(missing.err.find("nowhere.txt"), std::string::npos) << missing.err;
 
   // A channel the file does not have: exit 2, naming the key, the channel and the file.
-  Run channel = run(dir, "{type: elevation_series, file: sea.out, channel: Wave2Elev}");
+  CliRun channel = run(dir, "{type: elevation_series, file: sea.out, channel: Wave2Elev}");
   EXPECT_EQ(channel.status, 2) << channel.err;
   EXPECT_NE(channel.err.find("environment.waves[0].channel"), std::string::npos) << channel.err;
   EXPECT_NE(channel.err.find("Wave2Elev"), std::string::npos) << channel.err;

@@ -197,9 +197,10 @@ TEST(ElevationSeriesCase, JonswapSeaThroughItsOwnRecordGivesTheSameResponse) {
   for (std::size_t i = 0; i < comps.size(); ++i) {
     EXPECT_NEAR(back[i].omega_rads, comps[i].omega_rads, 1e-13 * comps[i].omega_rads) << i;
     EXPECT_NEAR(back[i].amplitude_m, comps[i].amplitude_m, 1e-12) << i;
-    if (comps[i].amplitude_m > 1e-6)
+    if (comps[i].amplitude_m > 1e-6) {
       EXPECT_NEAR(std::remainder(back[i].phase_rad - comps[i].phase_rad, 2.0 * kPi), 0.0,
                   1e-12 / comps[i].amplitude_m) << i;
+    }
   }
   test::CaptureSink ra, rb;
   analysis::Simulation(a.system).run(ra);
