@@ -71,6 +71,7 @@ void read_elevation_series(const Node& w, hydro::WaveSystem& s) {
     }
   }
   s.time_offset_s = w.number("time_offset", 0.0);
+  if (std::isinf(s.time_offset_s)) w.error_at("time_offset", "must be finite [s]");
   const bool by_channel = w.has("channel");
   if (by_channel && (w.has("time_column") || w.has("elevation_column")))
     w.error_at("channel", "give either `channel` (an OpenFAST .out channel) or time_column/elevation_column (a text "
