@@ -21,6 +21,8 @@ Action add_linear(CLI::App& cli);
 Action add_curve(CLI::App& cli);
 Action add_stability(CLI::App& cli);
 Action add_sweep(CLI::App& cli);
+// A turbulent wind field written as TurbSim .bts (apps/cmd_turbulence.cpp, docs/wind.md).
+Action add_turbulence(CLI::App& cli);
 // Post-processing of a .out time series (apps/cmd_post.cpp, docs/postprocessing.md).
 Action add_stats(CLI::App& cli);
 Action add_psd(CLI::App& cli);

@@ -25,7 +25,7 @@ namespace {
 
 const char* const kFooter =
     "Run `fowtsim COMMAND --help` for a command's options; `-o/--output` is an output folder everywhere\n"
-    "except `stats -o FILE.csv`.\n"
+    "except `stats -o FILE.csv` and `turbulence -o FILE.bts`.\n"
     "Exit status: 0 success, 2 bad input, 3 numerical failure (rows so far kept) or an output not written (a full\n"
     "disk), 1 internal error.\n"
     "Case format and channels: docs/case_format.md, docs/channels.md; post-processing: docs/postprocessing.md.";
@@ -34,7 +34,7 @@ const char* const kFooter =
 std::vector<std::pair<CLI::App*, Action>> add_commands(CLI::App& app) {
   std::vector<std::pair<CLI::App*, Action>> cmds;
   for (Action (*add)(CLI::App&) : {add_run, add_check, add_mooring, add_modes, add_linear, add_stability, add_sweep,
-                                   add_curve, add_stats, add_psd, add_rao}) {
+                                   add_curve, add_turbulence, add_stats, add_psd, add_rao}) {
     Action a = add(app);
     cmds.emplace_back(app.get_subcommands({}).back(), std::move(a));
   }

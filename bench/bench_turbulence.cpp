@@ -1,7 +1,8 @@
-// Wall time of the turbulence generator (aero/veers_generator.hpp) on one core: a 10 min, 31 x 31
+// CPU (and wall) time of the turbulence generator (aero/veers_generator.hpp) on one core: a 10 min, 31 x 31
 // field, dt 0.05 s (12000 steps), IEC class B NTM at 12 m/s, 90 m hub, 145 m grid (the NREL 5 MW
 // TurbSim deck's grid), with the tower line. Usage: bench_turbulence [ny=nz] [duration_s] [repeats] [cutoff]
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 
@@ -24,12 +25,14 @@ int main(int argc, char** argv) {
   for (int r = 0; r < repeats; ++r) {
     s.seed = static_cast<std::uint64_t>(r + 1);
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     const FullFieldData f = generate_turbulence(s);
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    best = std::min(best, sec);
-    std::printf("seed %d: %d x %d grid + %d tower points, %d steps: %.3f s (%.0f MB as float)\n", r + 1, f.ny, f.nz,
-                f.n_tower, f.nt, sec, (f.grid.size() + f.tower.size()) * 4.0 / 1e6);
+    best = std::min(best, cpu);
+    std::printf("seed %d: %d x %d grid + %d tower points, %d steps: %.3f s CPU, %.3f s wall (%.0f MB as float)\n", r + 1,
+                f.ny, f.nz, f.n_tower, f.nt, cpu, sec, (f.grid.size() + f.tower.size()) * 4.0 / 1e6);
   }
-  std::printf("best of %d: %.3f s\n", repeats, best);
+  std::printf("best of %d: %.3f s CPU (one thread)\n", repeats, best);
   return 0;
 }

@@ -220,7 +220,8 @@ LoadedCase load_case_text(const std::string& text, const std::string& name, cons
   }
   std::optional<structure::RnaInput> rna;
   if (auto t = section("tower", false)) rna = read_tower(*t, sys);
-  if (auto w = section("wind", false)) sys.wind = parse_wind(*w, name);
+  const std::optional<Node> wind = section("wind", false);
+  if (wind) sys.wind = parse_wind(*wind, name);
   if (auto r = section("rotor", false)) read_rotor(*r, sys, rna);
   if (auto m = section("mooring", false)) read_mooring(*m, sys, ctx);
   if (auto f = section("flooding", false)) {
@@ -231,6 +232,7 @@ LoadedCase load_case_text(const std::string& text, const std::string& name, cons
   if (auto l = section("linear", false)) read_linear(*l, sys);
   if (auto st = section("stability", false)) read_stability(*st, sys);
   sys.linear.fill_defaults();
+  if (wind) complete_wind(*wind, sys);  // type: turbulent: generated with the rotor's defaults
   errs.throw_if_any();
   // Models validate what only they can check (geometry against the seabed, lines reaching their
   // anchors); their messages carry the key path, we add the file.
