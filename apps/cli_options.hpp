@@ -1,7 +1,7 @@
 #pragma once
 /// \file The options several subcommands share, registered on their CLI11 subcommand with one
 /// name and one wording everywhere (`-o/--output` is an output folder wherever it appears, except
-/// `stats -o FILE.csv`, whose help says so), and the value conversions whose errors name the
+/// `stats -o FILE.csv` and `turbulence -o FILE.bts`, whose help says so), and the value conversions whose errors name the
 /// subcommand and the option (InputError: exit status 2).
 #include <string>
 #include <vector>

@@ -55,6 +55,7 @@ const std::vector<Subcommand> kSubcommands = {
     {"curve",
      {"CASE.yaml", "-o,--output DIR", "--wind A:B:STEP", "--map", "--rpm RPM", "--tsr A:B:STEP", "--pitch A:B:STEP",
       "--set KEY.PATH=VALUE"}},
+    {"turbulence", {"INPUT", "-o,--output FILE.bts", "--seed N", "--set KEY.PATH=VALUE"}},
     {"stats",
      {"RUN.out", "--start T", "--end T", "-c,--channels CH,..", "-o,--output FILE.csv", "--exceedance", "--duration S",
       "--plot"}},
@@ -102,6 +103,8 @@ TEST(CommandLine, OutputOptionMeansAFolderOrSaysOtherwise) {
     const std::string help = run(s.name + " --help").out;
     if (s.name == "stats") {
       EXPECT_NE(option_entry(help, "-o,--output FILE.csv").find("not a folder"), std::string::npos) << help;
+    } else if (s.name == "turbulence") {
+      EXPECT_NE(option_entry(help, "-o,--output FILE.bts").find("not a folder"), std::string::npos) << help;
     } else if (s.name == "check") {
       EXPECT_NE(option_entry(help, "-o,--output DIR").find("ignored"), std::string::npos) << help;
     } else {
