@@ -1,4 +1,5 @@
-// Post-processing of a time series written as an OpenFAST-style text .out (ours or OpenFAST's):
+// Post-processing of a time series written as an OpenFAST-style text .out or an OpenFAST binary
+// .outb (ours or OpenFAST's; io::read_output_table tells them apart by content):
 //   fowtsim stats RUN.out [--start T] [--end T] [-c CH1,CH2] [-o FILE.csv] [--exceedance [--duration S]] [--plot]
 //   fowtsim psd   RUN.out [-c CH1,..] [--segment S] [--start T] [--end T] [-o DIR] [--plot]
 //   fowtsim rao   RUN.out [--wave CH] [-c CH1,..] [--band F1:F2] [--segment S] [--start T] [--end T] [-o DIR] [--plot]
@@ -30,7 +31,7 @@
 #include "apps/commands.hpp"
 #include "core/error.hpp"
 #include "core/suggest.hpp"
-#include "io/openfast_out.hpp"
+#include "io/output_table.hpp"
 #include "io/output_file.hpp"
 #include "post/peaks.hpp"
 #include "apps/plot_runner.hpp"
@@ -68,7 +69,7 @@ struct PostArgs {
 std::shared_ptr<PostArgs> add_post_options(CLI::App& cmd, const std::string& default_channels) {
   auto a = std::make_shared<PostArgs>();
   a->cmd = cmd.get_name();
-  add_input_file(cmd, a->run_path, "RUN.out", "an OpenFAST-style text time series (ours or OpenFAST's)");
+  add_input_file(cmd, a->run_path, "RUN.out", "an OpenFAST-style text .out or binary .outb time series (ours or OpenFAST's)");
   add_number(cmd, "--start", a->window.t_start_s, "T", "leave out the samples before T [s] (default: the first)");
   add_number(cmd, "--end", a->window.t_end_s, "T", "leave out the samples after T [s] (default: the last)");
   add_repeatable(cmd, "-c,--channels", a->channels, "CH,..",
@@ -179,7 +180,7 @@ std::span<const double> slice(const std::vector<double>& c, const post::IndexRan
 }
 
 io::OutTable read_table(const PostArgs& a) {
-  io::OutTable t = io::read_openfast_out(a.run_path);
+  io::OutTable t = io::read_output_table(a.run_path);  // text .out or binary .outb, by content
   if (t.columns.empty() || t.columns[0].empty()) throw InputError(a.cmd + ": " + a.run_path + " has no data rows");
   return t;
 }

@@ -1,5 +1,5 @@
 // fowtsim run CASE.yaml [-o DIR] [-q] [--set KEY.PATH=VALUE ...] [--threads N]: the time-domain
-// simulation of a case -> DIR/<case>.out, <case>.sum.txt (and <case>.events.csv);
+// simulation of a case -> DIR/<case>.out (or .outb, outputs.format), <case>.sum.txt (and <case>.events.csv);
 // fowtsim check CASE.yaml [--set ...]: the same case read and its system built, nothing simulated.
 #include <unistd.h>
 
@@ -18,8 +18,8 @@
 #include "core/error.hpp"
 #include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
-#include "io/openfast_out.hpp"
 #include "io/output_file.hpp"
+#include "io/output_table.hpp"
 
 namespace fowt::apps {
 
@@ -44,7 +44,7 @@ std::shared_ptr<RunArgs> add_run_options(CLI::App& cmd, bool check) {
     cmd.add_option("-o,--output", a->out_dir, "accepted as for run and ignored: check writes no files")->type_name("DIR");
     cmd.add_flag("-q,--quiet", a->quiet, "accepted as for run and ignored: check prints one line");
   } else {
-    add_output_dir(cmd, a->out_dir, "<case>.out (the time series), <case>.sum.txt and <case>.events.csv");
+    add_output_dir(cmd, a->out_dir, "<case>.out (the time series; .outb with outputs.format: binary), <case>.sum.txt and <case>.events.csv");
     cmd.add_flag("-q,--quiet", a->quiet, "no progress bar, events or timing on stderr");
   }
   return a;
@@ -97,7 +97,8 @@ int run_case(const RunArgs& a) {
   analysis::Simulation sim(sys);
   io::require_output_dir(a.out_dir, "run");
   const std::string stem = fs::path(a.case_path).stem().string();
-  const std::string out_path = (fs::path(a.out_dir) / (stem + ".out")).string();
+  // <case>.out, or <case>.outb with outputs.format: binary (io/output_table.hpp).
+  const std::string out_path = (fs::path(a.out_dir) / (stem + io::output_extension(sys.out.format))).string();
   const std::string sum_path = (fs::path(a.out_dir) / (stem + ".sum.txt")).string();
   const std::string ev_path = (fs::path(a.out_dir) / (stem + ".events.csv")).string();
   // One run at a time writes DIR/<case>.*: a second one is refused while the first lives.
@@ -111,7 +112,8 @@ int run_case(const RunArgs& a) {
   // The rows go to a temporary file beside the .out, renamed to it at the end (or at a numerical
   // failure, with the rows so far): a reader never sees a half-written .out.
   io::StagedOutput staged(out_path, "run");
-  io::OpenFastOutWriter writer(staged.write_path(), title, out_path);
+  const std::unique_ptr<io::TimeSeriesWriter> out = io::make_time_series_writer(sys.out.format, staged.write_path(), title, out_path);
+  io::TimeSeriesWriter& writer = *out;
   const bool bar = !a.quiet && isatty(fileno(stderr));
   if (!a.quiet) sim.on_event([](const std::string& e) { std::fprintf(stderr, "\nfowtsim: event: %s\n", e.c_str()); });
   analysis::RunSummary s;
@@ -130,6 +132,7 @@ int run_case(const RunArgs& a) {
   }
   writer.close();
   staged.commit();
+  for (const std::string& n : writer.notes()) std::fprintf(stderr, "fowtsim: note: %s\n", n.c_str());
   write_whole(sum_path, [&](std::ostream& f) { write_summary(f, a, c, s); });
   if (!s.event_log.empty()) {
     // The events table: one row per event, for scripts and plots.
@@ -175,7 +178,7 @@ Action add_check(CLI::App& cli) {
 }
 
 Action add_run(CLI::App& cli) {
-  CLI::App* cmd = cli.add_subcommand("run", "time-domain simulation -> DIR/<case>.out (OpenFAST-style text)");
+  CLI::App* cmd = cli.add_subcommand("run", "time-domain simulation -> DIR/<case>.out (OpenFAST-style text) or .outb (binary)");
   const auto a = add_run_options(*cmd, false);
   add_threads(*cmd, a->threads,
               "threads for the setup of the wave kinematics (default: every core, or OMP_NUM_THREADS); the "

@@ -66,9 +66,14 @@ struct SimulationOptions {
   int threads = 1;
 };
 
+/// The time-series file `fowtsim run` writes (io/output_table.hpp): OpenFAST-style text `.out`, or
+/// OpenFAST binary `.outb` (FileID 3, float64; `binary_int16`: FileID 2, 16-bit compressed).
+enum class OutputFormat { text, binary, binary_int16 };
+
 struct OutputOptions {
   std::vector<std::string> channels;  ///< empty = default set
   int decimation = 1;                 ///< write every n-th step
+  OutputFormat format = OutputFormat::text;
 };
 
 /// A rotor on the tower top, its wind and its controller.

@@ -96,7 +96,11 @@ void read_simulation(const Node& n, coupling::SystemDefinition& sys) {
 }
 
 void read_outputs(const Node& n, coupling::SystemDefinition& sys) {
-  n.allow_only({"channels", "decimation"});
+  n.allow_only({"channels", "decimation", "format"});
+  const std::string format = n.choice("format", {"text", "binary", "binary_int16"}, "text");
+  sys.out.format = format == "binary"         ? coupling::OutputFormat::binary
+                   : format == "binary_int16" ? coupling::OutputFormat::binary_int16
+                                              : coupling::OutputFormat::text;
   sys.out.channels = n.texts("channels");
   // Channel names depend on the system (FAIRTEN<k> per line, M<k>... per member) and are checked
   // against it by coupling::select_channels when the simulation is set up, without a file or line.

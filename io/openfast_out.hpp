@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "coupling/output_sink.hpp"
+#include "io/time_series_writer.hpp"
 
 namespace fowt::io {
 
-class OpenFastOutWriter : public coupling::OutputSink {
+class OpenFastOutWriter : public TimeSeriesWriter {
  public:
   /// `title_lines` go first (version, case path and hash ...). Throws InputError naming the path
   /// and the OS error if the file cannot be opened. Every write is checked: one that fails (a full
@@ -28,7 +28,7 @@ class OpenFastOutWriter : public coupling::OutputSink {
   /// Writes the rows so far (checked: OutputError on a failed write).
   void flush() override;
   /// Flushes and closes the file (OutputError if that fails); the destructor closes it unchecked.
-  void close();
+  void close() override;
 
  private:
   void check();  ///< OutputError if a write failed

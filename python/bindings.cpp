@@ -5,7 +5,7 @@
 //   load   io::load_case(path, overrides) / io::load_case_text       (fowtsim run CASE --set ...)
 //   run    analysis::Simulation(def).run(sink), the sink keeping the rows in memory (cmd_run.cpp)
 //   linear analysis::linear_setup, FrequencyResponse, linear_modes     (cmd_linear.cpp)
-//   read   io::read_openfast_out
+//   read   io::read_output_table (.out or .outb)
 // The GIL is released while C++ runs (loading, building, integrating, linearising), so Python
 // threads can run several models at once: a Simulation shares nothing with another one.
 #include <pybind11/functional.h>
@@ -32,7 +32,7 @@
 #include "core/rotation.hpp"
 #include "coupling/output_sink.hpp"
 #include "io/case_file.hpp"
-#include "io/openfast_out.hpp"
+#include "io/output_table.hpp"
 #include "python/case_handle.hpp"
 
 namespace py = pybind11;
@@ -84,7 +84,7 @@ py::tuple read_out(const std::string& path) {
   io::OutTable t;
   {
     py::gil_scoped_release nogil;
-    t = io::read_openfast_out(path);
+    t = io::read_output_table(path);  // text .out or OpenFAST binary .outb
   }
   py::list cols;
   for (const auto& c : t.columns) cols.append(to_array(c));
