@@ -20,7 +20,7 @@
 #include "apps/commands.hpp"
 #include "apps/post_channels.hpp"
 #include "core/error.hpp"
-#include "io/openfast_out.hpp"
+#include "io/output_table.hpp"
 #include "io/output_file.hpp"
 #include "post/fatigue.hpp"
 #include "post/rainflow.hpp"
@@ -64,7 +64,7 @@ struct Record {
 };
 
 Record count_record(const std::string& path, const FatigueArgs& a) {
-  const io::OutTable t = io::read_openfast_out(path);
+  const io::OutTable t = io::read_output_table(path);  // text .out or binary .outb, by content
   if (t.columns.empty() || t.columns[0].size() < 2) throw InputError("fatigue: " + path + " has fewer than 2 data rows");
   const std::vector<std::size_t> ch = channel_list(t, a.channels, "fatigue", path);
   const std::vector<double>& time = t.columns[0];
@@ -154,7 +154,7 @@ int run_fatigue(const FatigueArgs& a) {
 Action add_fatigue(CLI::App& cli) {
   CLI::App* cmd = cli.add_subcommand("fatigue", "rainflow counts and damage-equivalent loads of .out channels (docs/postprocessing.md)");
   auto a = std::make_shared<FatigueArgs>();
-  cmd->add_option("runs", a->runs, "OpenFAST-style text time series (ours or OpenFAST's), one or more")
+  cmd->add_option("runs", a->runs, "OpenFAST-style text .out or binary .outb time series (ours or OpenFAST's), one or more")
       ->required()
       ->type_name("RUN.out...");
   add_repeatable(*cmd, "-c,--channels", a->channels, "CH,..",

@@ -362,7 +362,7 @@ class Simulation:
 
 
 def read_out(path):
-    """Reads an OpenFAST text .out (fowtsim's or OpenFAST's) -> Result (summary empty)."""
+    """Reads an OpenFAST text .out or binary .outb (fowtsim's or OpenFAST's) -> Result (summary empty)."""
     names, units, cols, title = _core.read_out(str(path))
     return Result(names, units, cols, title=title)
 

@@ -1,4 +1,4 @@
-"""fowtsim.read_out: OpenFAST text .out files -> the Result of a run."""
+"""fowtsim.read_out: OpenFAST text .out and binary .outb files -> the Result of a run."""
 import numpy as np
 import pytest
 
@@ -42,3 +42,34 @@ def test_malformed_files_raise_input_error(tmp_path):
     p.write_text("Time\tX\n(s)\t(m)\n0.0\tabc\n")
     with pytest.raises(fowtsim.InputError, match="bad.out"):
         fowtsim.read_out(p)
+
+
+def test_read_out_of_an_openfast_outb_matches_the_independent_reader():
+    """OpenFAST's own .outb (FileID 4, int16) against tests/io/outb_reference.py (numpy)."""
+    import importlib.util
+    p = SOURCE / "data" / "openfast_r_test" / "5MW_OC4Semi_WSt_WavesWN" / "5MW_OC4Semi_WSt_WavesWN.outb"
+    spec = importlib.util.spec_from_file_location("outb_reference", SOURCE / "tests" / "io" / "outb_reference.py")
+    ref = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(ref)
+    r = ref.read_outb(str(p))
+    out = fowtsim.read_out(p)
+    assert out.names == r["names"] and len(out) == 4801
+    assert out.units["GenPwr"] == "kW"
+    assert out.title[0].startswith("Predictions were generated on 29-Aug-2024")
+    for name, col in zip(r["names"], r["columns"]):
+        np.testing.assert_array_equal(out[name], col, err_msg=name)
+
+
+def test_read_out_of_a_binary_run_is_the_run_bit_for_bit(cli, tmp_path):
+    """outputs.format: binary (FileID 3) keeps every float64 of the run."""
+    case = SOURCE / "cases" / "oc4" / "free_decay_heave.yaml"
+    if not case.exists():
+        pytest.skip(f"no {case}")
+    run_cli(cli, "run", case, "-o", tmp_path, "-q", "--set", "simulation.t_end=5", "--set", "outputs.format=binary")
+    assert not (tmp_path / "free_decay_heave.out").exists()
+    out = fowtsim.read_out(tmp_path / "free_decay_heave.outb")
+    res = fowtsim.run(fowtsim.load(case), t_end=5)
+    assert res.names == out.names
+    np.testing.assert_allclose(out.time, res.time, rtol=1e-14, atol=1e-14)
+    for name in res.names[1:]:
+        np.testing.assert_array_equal(out[name], res[name], err_msg=name)
