@@ -40,7 +40,9 @@ OutTable parse_openfast_binary(const std::string& path, const std::vector<unsign
 /// rows in memory and writes the file whole (at flush() and close(); the header needs the row
 /// count, the time grid and, compressed, each channel's range). The layout:
 ///  - `lossless`: FileID 3, float64 values, bit for bit; `int16`: FileID 2, each channel scaled to
-///    16-bit integers over its range as WrBinFAST does (error up to range / 65535 / 2);
+///    16-bit integers over its range as WrBinFAST does (error up to range / 65535 / 2; a channel
+///    far from zero against its range gets a scale narrowed by its float32 offset's rounding, so
+///    that its ends are not clipped);
 ///  - a channel name or "(unit)" longer than 10 characters: FileID 4 with ChanLen the longest
 ///    (OpenFAST's only layout for longer names; it is int16-compressed, said in notes());
 ///  - rows not on one uniform time grid (a run ended between decimated outputs): FileID 1, the time

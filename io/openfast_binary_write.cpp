@@ -146,6 +146,20 @@ void OpenFastBinaryWriter::write_file() {
       if (!(lo <= hi)) lo = hi = 0.0;
       scl[k] = hi == lo ? kIntRng / std::sqrt(FLT_EPSILON) : kIntRng / static_cast<float>(hi - lo);
       off[k] = kIntMin - scl[k] * static_cast<float>(lo);
+      if (hi > lo && std::isfinite(off[k])) {
+        // A channel far from zero against its range (a mooring tension of 1e6 N varying by 1e3 N):
+        // the float32 offset's rounding can put its ends outside the 16 bits, where they would be
+        // clipped. Then the scale is narrowed by that rounding, so that every value fits.
+        const auto p = [&](double x) { return static_cast<double>(scl[k]) * x + static_cast<double>(off[k]); };
+        if (p(hi) > kIntMax + 0.5 || p(lo) < kIntMin - 0.5) {
+          const float a = std::abs(off[k]);
+          const double margin = static_cast<double>(std::nextafter(a, static_cast<float>(INFINITY)) - a) + 1.0;  // float32 steps
+          if (2.0 * margin < kIntRng) {
+            scl[k] = static_cast<float>((kIntRng - 2.0 * margin) / (hi - lo));
+            off[k] = static_cast<float>(kIntMin + margin - static_cast<double>(scl[k]) * lo);
+          }
+        }
+      }
       if (!std::isfinite(scl[k]) || !std::isfinite(off[k])) {  // a range or values beyond float32's
         scl[k] = kIntRng / std::sqrt(FLT_EPSILON);
         off[k] = std::isfinite(static_cast<float>(lo)) ? kIntMin - scl[k] * static_cast<float>(lo) : 0.0f;

@@ -148,7 +148,8 @@ TEST(OutbCli, RunWritesOutbWithOutputsFormatBinary) {
   for (std::size_t k = 0; k < t.names.size(); ++k)
     for (std::size_t i = 0; i < 11; ++i)  // text: %14.7E, 8 significant digits (Time %10.4f)
       EXPECT_NEAR(b.columns[k][i], t.columns[k][i], 5e-8 * std::abs(t.columns[k][i]) + 5e-5 * (k == 0)) << t.names[k];
-  // The same run as int16 (FileID 2): within half a step of each channel's range.
+  // The same run as int16 (FileID 2): within half a step of each channel's range (65535 steps; a
+  // few fewer for FAIRTEN1, 3.0e5 N varying by 1 kN, whose float32 offset, 1.9e7, is 2 steps apart).
   r = cli("run " + f.case_path() + " -q -o " + i16.string() + " --set outputs.format=binary_int16", f.dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto q = fowt::io::read_openfast_binary((i16 / "case.outb").string(), &id);
@@ -157,7 +158,7 @@ TEST(OutbCli, RunWritesOutbWithOutputsFormatBinary) {
     double lo = INFINITY, hi = -INFINITY;
     for (double x : b.columns[k]) lo = std::min(lo, x), hi = std::max(hi, x);
     for (std::size_t i = 0; i < 11; ++i)
-      EXPECT_LE(std::abs(q.columns[k][i] - b.columns[k][i]), (hi - lo) / 65535.0 / 2.0 * 1.000001 + 1e-12 * std::abs(lo))
+      EXPECT_LE(std::abs(q.columns[k][i] - b.columns[k][i]), (hi - lo) / 65535.0 / 2.0 * 1.001)
           << b.names[k];
   }
 }

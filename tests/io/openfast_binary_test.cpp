@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -485,4 +486,20 @@ TEST(OpenFastBinaryWriter, AFullDiskIsAnOutputErrorAndAFolderAnInputError) {
   }
   EXPECT_THROW(io::OpenFastBinaryWriter(fs::temp_directory_path().string(), {}, io::OpenFastBinaryWriter::Compression::lossless),
                InputError);
+}
+
+// A channel far from zero against its range (a mooring tension, 3e5 N varying by 1 kN): its float32
+// offset (1.9e7) is 2 int16 steps apart, which would clip its ends; the scale is narrowed to fit.
+TEST(OpenFastBinaryWriter, Int16KeepsTheEndsOfAChannelFarFromZero) {
+  const fs::path p = temp_file("far.outb");
+  io::OpenFastBinaryWriter w(p.string(), {}, io::OpenFastBinaryWriter::Compression::int16);
+  w.begin({{"Time", "s"}, {"FAIRTEN1", "N"}});
+  std::vector<double> x;
+  for (int i = 0; i <= 200; ++i) x.push_back(302465.0 + 514.0 * std::sin(0.1 * i));
+  for (int i = 0; i <= 200; ++i) w.row({0.05 * i, x[static_cast<std::size_t>(i)]});
+  w.close();
+  const io::OutTable t = io::read_openfast_binary(p.string());
+  const double half_step = (*std::max_element(x.begin(), x.end()) - *std::min_element(x.begin(), x.end())) / 65535.0 / 2.0;
+  for (std::size_t i = 0; i < x.size(); ++i) ASSERT_LE(std::abs(t.columns[1][i] - x[i]), half_step * 1.001) << i;
+  fs::remove(p);
 }
