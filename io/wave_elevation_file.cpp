@@ -11,8 +11,9 @@
 #include "core/error.hpp"
 #include "core/suggest.hpp"
 #include "io/input_files.hpp"
+#include "io/output_table.hpp"
 #include "io/line_cursor.hpp"
-#include "io/openfast_out.hpp"
+#include "io/output_table.hpp"
 
 namespace fowt::io {
 
@@ -81,9 +82,8 @@ ElevationSamples read_elevation_channel(const std::string& path, const std::stri
     if (!probe) fail_at(path, 0, "cannot open the OpenFAST output file");
   }
   note_input_file(path);
-  // The one place a record is read from an OpenFAST output: a generic reader of .out/.outb can
-  // take its place here.
-  const OutTable t = read_openfast_out(path);
+  // The one place a record is read from an OpenFAST output: text .out or binary .outb, by content.
+  const OutTable t = read_output_table(path);
   const int it = t.index(t.names.empty() ? "Time" : t.names[0]);
   const int ic = t.index(channel);
   if (ic < 0) {

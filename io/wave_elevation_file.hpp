@@ -20,7 +20,7 @@ struct ElevationSamples {
 /// not finite.
 ElevationSamples read_elevation_columns(const std::string& path, int time_column, int elevation_column);
 
-/// The Time column and channel `channel` of an OpenFAST text `.out` (io/openfast_out.hpp). Throws
+/// The Time column and channel `channel` of an OpenFAST text `.out` or binary `.outb` (io/output_table.hpp). Throws
 /// InputError naming the file for a missing file, a channel not in it (with the closest name), a
 /// non-finite value (its row).
 ElevationSamples read_elevation_channel(const std::string& path, const std::string& channel);

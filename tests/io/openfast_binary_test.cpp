@@ -20,6 +20,7 @@
 #include "core/error.hpp"
 #include "io/openfast_binary.hpp"
 #include "io/output_table.hpp"
+#include "io/wave_elevation_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace fowt;
@@ -502,4 +503,15 @@ TEST(OpenFastBinaryWriter, Int16KeepsTheEndsOfAChannelFarFromZero) {
   const double half_step = (*std::max_element(x.begin(), x.end()) - *std::min_element(x.begin(), x.end())) / 65535.0 / 2.0;
   for (std::size_t i = 0; i < x.size(); ++i) ASSERT_LE(std::abs(t.columns[1][i] - x[i]), half_step * 1.001) << i;
   fs::remove(p);
+}
+
+// An elevation_series sea reads its record from an .outb as well (io/wave_elevation_file.hpp):
+// Wave1Elev of the WavesWN baseline, outb_reference.py: first 0.11192872896825286, last
+// 0.2205952484115248, 4801 samples over 60 s.
+TEST(OpenFastBinary, AnElevationRecordReadsFromAnOutb) {
+  const io::ElevationSamples e = io::read_elevation_channel(baseline("5MW_OC4Semi_WSt_WavesWN"), "Wave1Elev");
+  ASSERT_EQ(e.elevation_m.size(), 4801u);
+  EXPECT_DOUBLE_EQ(e.elevation_m.front(), 0.11192872896825286);
+  EXPECT_DOUBLE_EQ(e.elevation_m.back(), 0.2205952484115248);
+  EXPECT_DOUBLE_EQ(e.time_s.back(), 60.0);
 }
