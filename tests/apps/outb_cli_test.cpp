@@ -115,7 +115,7 @@ TEST(OutbCli, ABadOutbIsExitTwoNamingTheFileAndTheByte) {
   std::ofstream(bad, std::ios::binary) << bytes.substr(0, 5000);  // in the middle of the names
   Result r = cli("stats " + bad.string(), f.dir);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find(bad.string() + ": byte 28: NumOutChans 98 and NT 4801 need"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bad.string() + ": byte 28: NumOutChans 98 and NT 4801 need 943566 bytes from here"), std::string::npos) << r.err;
   bytes[0] = 9;  // FileID 9 (a tab; the NUL bytes after it still say binary)
   bytes[1] = 0;
   std::ofstream(bad, std::ios::binary) << bytes;
