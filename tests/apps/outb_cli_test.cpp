@@ -82,7 +82,6 @@ struct Folder {
   std::string case_path() const { return (dir / "case.yaml").string(); }
 };
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 }  // namespace
 
