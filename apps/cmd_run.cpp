@@ -18,6 +18,7 @@
 #include "core/error.hpp"
 #include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
+#include "io/openfast_deck.hpp"
 #include "io/openfast_out.hpp"
 #include "io/output_file.hpp"
 
@@ -33,13 +34,16 @@ struct RunArgs {
   bool quiet = false;
   std::vector<std::string> overrides;  ///< --set key.path=VALUE
   int threads = 0;                     ///< --threads; 0: default_threads()
+  std::vector<std::string> allow;      ///< an OpenFAST deck's approximations (--allow)
+  std::string hydro;                   ///< --hydro strip
 };
 
 /// The options `run` and `check` share (`check` takes `run`'s command line, writes nothing).
 std::shared_ptr<RunArgs> add_run_options(CLI::App& cmd, bool check) {
   auto a = std::make_shared<RunArgs>();
-  add_input_file(cmd, a->case_path, "CASE.yaml", "the case file (docs/case_format.md)");
+  add_input_file(cmd, a->case_path, "CASE.yaml", "the case file (docs/case_format.md), or an OpenFAST deck DECK.fst (docs/openfast_import.md)");
   add_case_overrides(cmd, a->overrides);
+  add_deck_options(cmd, a->allow, a->hydro);
   if (check) {
     cmd.add_option("-o,--output", a->out_dir, "accepted as for run and ignored: check writes no files")->type_name("DIR");
     cmd.add_flag("-q,--quiet", a->quiet, "accepted as for run and ignored: check prints one line");
@@ -72,6 +76,7 @@ void write_summary(std::ostream& sum, const RunArgs& a, const io::LoadedCase& c,
       << "rejected_steps: " << s.stats.rejected << "\n"
       << "force_evaluations: " << s.stats.force_evaluations << "\n";
   for (const auto& e : s.events) sum << "event: " << e << "\n";
+  for (const auto& ap : c.approximations) sum << "approximated: " << ap << "\n";
   if (!s.ended_by.empty()) sum << "ended_by: " << s.ended_by << "\n";
   if (s.interrupted) sum << "interrupted: " << signal_name(interrupt_signal()) << " at t = " << s.t_reached_s << " s\n";
 }
@@ -90,7 +95,7 @@ void print_warnings(const io::LoadedCase& c) {
 }
 
 int run_case(const RunArgs& a) {
-  const io::LoadedCase c = io::load_case(a.case_path, a.overrides);
+  const io::LoadedCase c = io::load_any_case(a.case_path, a.overrides, deck_options("run", a.allow, a.hydro));
   print_warnings(c);  // even with --quiet: they say how the case was read
   coupling::SystemDefinition sys = c.system;
   sys.sim.threads = a.threads > 0 ? a.threads : default_threads();
@@ -163,7 +168,7 @@ Action add_check(CLI::App& cli) {
   CLI::App* cmd = cli.add_subcommand("check", "validate a case file, simulate nothing");
   const auto a = add_run_options(*cmd, true);
   return [a] {
-    const io::LoadedCase c = io::load_case(a->case_path, a->overrides);
+    const io::LoadedCase c = io::load_any_case(a->case_path, a->overrides, deck_options("check", a->allow, a->hydro));
     print_warnings(c);
     coupling::SystemDefinition sys = c.system;
     sys.sim.threads = default_threads();  // the wave-kinematics cache is built as for a run

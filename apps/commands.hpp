@@ -4,6 +4,10 @@
 /// command line is parsed into the options, it returns the process exit status or throws
 /// fowt::Error (InputError: 2, NumericalError: 3).
 #include <functional>
+#include <string>
+#include <vector>
+
+#include "io/openfast_deck.hpp"
 
 namespace CLI {
 class App;
@@ -15,6 +19,7 @@ using Action = std::function<int()>;
 
 Action add_run(CLI::App& cli);
 Action add_check(CLI::App& cli);
+Action add_import(CLI::App& cli);  // apps/cmd_import.cpp: an OpenFAST deck as a case
 Action add_mooring(CLI::App& cli);
 Action add_modes(CLI::App& cli);
 Action add_linear(CLI::App& cli);
@@ -26,5 +31,10 @@ Action add_stats(CLI::App& cli);
 Action add_psd(CLI::App& cli);
 Action add_rao(CLI::App& cli);
 Action add_fatigue(CLI::App& cli);  // apps/cmd_fatigue.cpp
+
+/// The OpenFAST-deck options of `import`, `run` and `check` (--allow NAME, --hydro strip), and
+/// their checked values (apps/cmd_import.cpp).
+void add_deck_options(CLI::App& cmd, std::vector<std::string>& allow, std::string& hydro);
+io::DeckImportOptions deck_options(const std::string& cmd, const std::vector<std::string>& allow, const std::string& hydro);
 
 }  // namespace fowt::apps

@@ -33,7 +33,7 @@ const char* const kFooter =
 /// The subcommands in the order of the help, each with its action.
 std::vector<std::pair<CLI::App*, Action>> add_commands(CLI::App& app) {
   std::vector<std::pair<CLI::App*, Action>> cmds;
-  for (Action (*add)(CLI::App&) : {add_run, add_check, add_mooring, add_modes, add_linear, add_stability, add_sweep,
+  for (Action (*add)(CLI::App&) : {add_run, add_check, add_import, add_mooring, add_modes, add_linear, add_stability, add_sweep,
                                    add_curve, add_stats, add_psd, add_rao, add_fatigue}) {
     Action a = add(app);
     cmds.emplace_back(app.get_subcommands({}).back(), std::move(a));

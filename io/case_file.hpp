@@ -20,6 +20,8 @@ struct LoadedCase {
   std::vector<std::string> input_files;
   /// What was read but is worth saying ("FILE:LINE: key.path: ..."), for the commands to print.
   std::vector<std::string> warnings;
+  /// What an imported OpenFAST deck approximates (`--allow ...`, io/openfast_deck.hpp), for the run summary.
+  std::vector<std::string> approximations;
 };
 
 /// Reads and validates a case file. Throws InputError listing every problem found.

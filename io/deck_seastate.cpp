@@ -1,0 +1,69 @@
+// SeaState -> environment.waves (still water, regular, JONSWAP, white noise), the repeat period and
+// the seed (docs/openfast_import.md, "SeaState").
+#include <cmath>
+
+#include "io/deck_mapping.hpp"
+
+namespace fowt::io::deck {
+
+void map_seastate(const DeckFile& ss, Context& c) {
+  auto E = [&](const std::string& l) { c.out.add("environment", l); };
+  const long mod = ss.integer("WaveMod");
+  if (mod < 0 || mod > 7) ss.fail(ss.get("WaveMod").line, "WaveMod", "expected 0 to 7, got " + std::to_string(mod));
+  if (ss.has("WaveStMod") && ss.integer("WaveStMod") != 0) c.refuse(ss.get("WaveStMod"), "wave stretching is not mapped (fowtsim: kinematics to the instantaneous surface only as its own model)");
+  if (ss.has("CurrMod") && ss.integer("CurrMod") != 0) c.refuse(ss.get("CurrMod"), "currents are not mapped yet");
+  if (ss.has("MCFD") && ss.number("MCFD") != 0.0) c.refuse(ss.get("MCFD"), "MacCamy-Fuchs members are not mapped yet");
+  if (ss.has("ConstWaveMod") && ss.integer("ConstWaveMod") != 0) c.refuse(ss.get("ConstWaveMod"), "constrained waves are not supported");
+  for (const char* k : {"WvDiffQTF", "WvSumQTF", "WaveNDAmp"})
+    if (ss.has(k) && ss.flag(k)) c.refuse(ss.get(k), "not supported (must be False)");
+  if (mod == 0) return;
+  if (mod >= 4) {
+    c.refuse(ss.get("WaveMod"), mod == 5 ? "an externally given elevation (WaveMod 5) is not supported yet"
+                                          : "only still water (0), regular (1), JONSWAP (2) and white noise (3) are supported");
+    return;
+  }
+  if (ss.integer("WaveDirMod") != 0) c.refuse(ss.get("WaveDirMod"), "directional spreading is not mapped yet");
+  const double hs = ss.number("WaveHs"), tp = ss.number("WaveTp");
+  if (!(hs > 0)) ss.fail(ss.get("WaveHs").line, "WaveHs", "expected > 0 m");
+  const double lo = ss.number("WvLowCOff"), hi = ss.number("WvHiCOff");
+  if (!(hi > lo) || lo < 0) ss.fail(ss.get("WvHiCOff").line, "WvHiCOff", "expected above WvLowCOff (" + num(lo) + " rad/s)");
+  const double two_pi = 2.0 * 3.14159265358979323846;
+  const std::string dir = num(ss.number("WaveDir"));
+  const std::string from = src(ss, ss.get("WaveMod").line, "WaveMod " + std::to_string(mod) + "; WaveHs :" + std::to_string(ss.get("WaveHs").line) +
+                                                               ", WaveTp :" + std::to_string(ss.get("WaveTp").line) + ", WvLowCOff/WvHiCOff :" +
+                                                               std::to_string(ss.get("WvLowCOff").line) + "-" + std::to_string(ss.get("WvHiCOff").line) +
+                                                               " (rad/s / 2 pi), WaveDir :" + std::to_string(ss.get("WaveDir").line));
+  E("  waves:" + from);
+  if (mod == 1) {
+    if (!(tp > 0)) ss.fail(ss.get("WaveTp").line, "WaveTp", "expected > 0 s");
+    E("    - {type: regular, height: " + num(hs) + ", period: " + num(tp) + ", direction_deg: " + dir + "}");
+  } else if (mod == 2) {
+    if (!(tp > 0)) ss.fail(ss.get("WaveTp").line, "WaveTp", "expected > 0 s");
+    const DeckValue g = ss.get("WavePkShp");
+    double gamma = 0;
+    const std::string gs = g.values.front();
+    if (gs == "DEFAULT" || gs == "default" || gs == "Default") {
+      // HydroDyn's default peak shape (IEC 61400-3): from Tp / sqrt(Hs).
+      const double r = tp / std::sqrt(hs);
+      gamma = r <= 3.6 ? 5.0 : (r >= 5.0 ? 1.0 : std::exp(5.75 - 1.15 * r));
+    } else {
+      gamma = ss.number("WavePkShp");
+    }
+    E("    - {type: jonswap, hs: " + num(hs) + ", tp: " + num(tp) + ", gamma: " + num(gamma) + ", direction_deg: " + dir +
+      ", cutoff_hz: [" + num(lo / two_pi) + ", " + num(hi / two_pi) + "]}" + src(g));
+  } else {
+    E("    - {type: white_noise, hs: " + num(hs) + ", band_hz: [" + num(lo / two_pi) + ", " + num(hi / two_pi) + "], direction_deg: " + dir + "}");
+  }
+  const double tmax = ss.number("WaveTMax");
+  if (!(tmax > 0)) ss.fail(ss.get("WaveTMax").line, "WaveTMax", "expected > 0 s");
+  E("  wave_repeat_period: " + num(tmax) + src(ss.get("WaveTMax")));
+  if (mod >= 2) {
+    const long seed = ss.integer("WaveSeed(1)");
+    c.out.add("simulation", "  seed: " + std::to_string(seed < 0 ? -seed : seed) + src(ss.get("WaveSeed(1)")) +
+                                " (fowtsim's own generator: the same spectrum, not the same realisation)");
+    c.notes.push_back(ss.get("WaveSeed(1)").where() + ": the random phases are fowtsim's own (the same spectrum, not OpenFAST's realisation)");
+  }
+  for (const std::string& n : ss.out_list("OutList")) c.out.add("channels", n + "|" + ss.name());
+}
+
+}  // namespace fowt::io::deck

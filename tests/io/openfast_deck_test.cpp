@@ -1,0 +1,219 @@
+// The OpenFAST-deck import (io/openfast_deck.hpp) on the r-test deck 5MW_OC4Semi_WSt_WavesWN
+// (data/openfast_r_test/, copied byte for byte from OpenFAST/r-test dev @ cc0bb3b): the case's
+// values against the deck's numbers (written here with their file:line), the hand-written case
+// cases/oc4_5mw/openfast_rtest_white_noise_8mps.yaml where it uses the deck's values, the import
+// time, and bad decks (each an InputError naming file, line and key).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "io/case_file.hpp"
+#include "io/openfast_deck.hpp"
+
+using namespace fowt;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kDeckDir = fs::path(FOWT_REFERENCE_DIR) / "openfast_r_test";
+const fs::path kFst = kDeckDir / "5MW_OC4Semi_WSt_WavesWN" / "5MW_OC4Semi_WSt_WavesWN.fst";
+const std::string kED = "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat";
+const std::string kHD = "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat";
+
+io::DeckImportOptions allow_all() {
+  io::DeckImportOptions o;
+  o.allow = {"rigid_blades", "rigid_drivetrain", "fixed_yaw", "quasi_steady_airfoils", "excitation_state_space", "first_order_waves"};
+  return o;
+}
+
+std::string import_yaml() { return io::import_deck(kFst.string(), kFst.parent_path().string(), allow_all()).yaml; }
+
+/// The line of the YAML holding `needle` ("" if none).
+std::string line_with(const std::string& yaml, const std::string& needle) {
+  std::istringstream is(yaml);
+  for (std::string l; std::getline(is, l);)
+    if (l.find(needle) != std::string::npos) return l;
+  return "";
+}
+
+/// A copy of the deck (with 5MW_Baseline beside it) in a fresh folder; returns the .fst's path.
+fs::path copy_deck(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("fowt_deck_" + tag + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  fs::copy(kDeckDir, d, fs::copy_options::recursive);
+  for (auto& e : fs::recursive_directory_iterator(d)) fs::permissions(e.path(), fs::perms::owner_write, fs::perm_options::add);
+  return d / "5MW_OC4Semi_WSt_WavesWN" / "5MW_OC4Semi_WSt_WavesWN.fst";
+}
+
+/// Replaces the first line of `file` containing `find` by `repl` (the whole line).
+void edit_line(const fs::path& file, const std::string& find, const std::string& repl) {
+  std::ifstream in(file);
+  std::stringstream out;
+  bool done = false;
+  for (std::string l; std::getline(in, l);) {
+    if (!done && l.find(find) != std::string::npos) {
+      out << repl << "\n";
+      done = true;
+    } else {
+      out << l << "\n";
+    }
+  }
+  in.close();
+  ASSERT_TRUE(done) << find << " not in " << file;
+  std::ofstream(file) << out.str();
+}
+
+std::string import_error(const fs::path& fst, const io::DeckImportOptions& o) {
+  try {
+    io::import_deck(fst.string(), fst.parent_path().string(), o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(OpenFastDeck, ReaderFindsKeysWithTheirLines) {
+  const io::DeckFile ed = io::DeckFile::read((kFst.parent_path() / kED).string(), "ElastoDyn file");
+  // ElastoDyn.dat:80 "3852180   PtfmMass", :64 "87.6 TowerHt", :33 "9 RotSpeed"
+  EXPECT_EQ(ed.get("PtfmMass").line, 80);
+  EXPECT_DOUBLE_EQ(ed.number("PtfmMass"), 3852180.0);
+  EXPECT_DOUBLE_EQ(ed.number("TowerHt"), 87.6);
+  EXPECT_EQ(ed.get("RotSpeed").line, 33);  // not the OutList's "RotSpeed" line
+  EXPECT_TRUE(ed.flag("FlapDOF1"));
+  EXPECT_EQ(ed.text("TwrFile"), "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn_Tower.dat");
+}
+
+TEST(OpenFastDeck, ImportedValuesAreTheDecks) {
+  const std::string y = import_yaml();
+  // .fst:6 TMax 60, :7 DT 0.0125, :34 WtrDpth 200
+  EXPECT_NE(line_with(y, "t_end: 60").find("5MW_OC4Semi_WSt_WavesWN.fst:6 TMax"), std::string::npos) << y;
+  EXPECT_NE(line_with(y, "dt: 0.0125").find(".fst:7 DT"), std::string::npos);
+  EXPECT_NE(line_with(y, "water_depth: 200").find(".fst:34 WtrDpth"), std::string::npos);
+  // ElastoDyn.dat:80 PtfmMass 3852180 at PtfmCMzt -8.6588, inertias 2.56193E+09 / 4.24265E+09
+  EXPECT_NE(line_with(y, "mass: 3852180, cog: [0, 0, -8.6588], inertia: [2561930000, 2561930000, 4242650000]").find(kED + ":80 PtfmMass"),
+            std::string::npos);
+  // ElastoDyn.dat:41 PtfmPitch 1.9, surge 5; :33 RotSpeed 9 rpm; :108 GBRatio 97
+  EXPECT_NE(line_with(y, "pitch_deg: 1.9").find(kED + ":41 PtfmPitch"), std::string::npos);
+  EXPECT_NE(line_with(y, "rotor_speed_rpm: 9").find(kED + ":33 RotSpeed"), std::string::npos);
+  EXPECT_NE(line_with(y, "gearbox_ratio: 97").find(kED + ":108 GBRatio"), std::string::npos);
+  // tower height TowerHt 87.6 - TowerBsHt 10 = 77.6 (the hand-written tower_oc4.yaml's 77.6)
+  EXPECT_NE(line_with(y, "height: 77.6").find(kED + ":64 TowerHt"), std::string::npos);
+  // ServoDyn.dat:21 GenEff 94.4 % -> 0.944 (hand-written case: generator_efficiency 0.944)
+  EXPECT_NE(line_with(y, "generator_efficiency: 0.944").find("ServoDyn.dat:21 GenEff"), std::string::npos);
+  // InflowWind:14 HWindSpeed 8 (hand-written: speed_mps 8)
+  EXPECT_NE(line_with(y, "speed_mps: 8").find("InflowWind_Steady8mps.dat:14 HWindSpeed"), std::string::npos);
+  // SeaState.dat:20 WaveHs 1.788414471, :18 WaveTMax 600; band 0.314159 / 2 pi .. 1.570796 / 2 pi Hz
+  EXPECT_NE(line_with(y, "white_noise, hs: 1.788414471").find("band_hz: [0.04999998"), std::string::npos);
+  EXPECT_NE(line_with(y, "wave_repeat_period: 600").find("SeaState.dat:18 WaveTMax"), std::string::npos);
+  // HydroDyn.dat:5 PotMod 1 -> potential flow, :20 PtfmVol0 13917
+  EXPECT_NE(line_with(y, "model: potential_flow").find(kHD + ":5 PotMod"), std::string::npos);
+  EXPECT_NE(line_with(y, "displaced_volume: 13917").find(kHD + ":20 PtfmVol0"), std::string::npos);
+  // HydroDyn.dat:166 member 23 from joint 9 (:74, JointAxID 2) whose AxCd (:61) is 9.6 in
+  // HydroDyn's 1/4 rho AxCd A |w| w: 4.8 in fowtsim's 1/2 convention (hand calculation:
+  // 1/4 x 9.6 = 1/2 x 4.8), as the hand-written oc4_wamit_platform.yaml's axial_a cd 4.8.
+  const std::string cap = line_with(y, "Base column cap 1");
+  EXPECT_NE(cap.find("end_a: [14.43375, 25, -20]"), std::string::npos) << cap;
+  EXPECT_NE(cap.find("axial_a: {cd: 4.8}"), std::string::npos) << cap;
+  EXPECT_NE(cap.find(kHD + ":166 member 23"), std::string::npos) << cap;
+  // Main column (member 1, MemberCd1 0.56 at :131): drag only under PropPot TRUE
+  EXPECT_NE(line_with(y, "\"Main Column\"").find("diameter: 6.5, cd: 0.56, strip_length: 1}"), std::string::npos);
+  // MoorDyn.dat:7 line type main: D 0.0766, 113.35 kg/m, EA 7.536E8, Cd 2, Ca 0.8, CdAx 0.4, CaAx 0.25
+  EXPECT_NE(line_with(y, "name: main").find("diameter: 0.0766, mass_per_length: 113.35, ea: 753600000, cd: 2, ca: 0.8, cd_axial: 0.4, ca_axial: 0.25"),
+            std::string::npos);
+  // MoorDyn.dat:20 line 1: point 1 (418.8, 725.383, -200) to point 4 (20.434, 35.393, -14), 835.35 m, 20 segments
+  EXPECT_NE(line_with(y, "name: line1").find("anchor: [418.8, 725.383, -200], fairlead: [20.434, 35.393, -14], segments: [{type: main, length: 835.35, n_elements: 20}]"),
+            std::string::npos);
+}
+
+TEST(OpenFastDeck, BallastOfTheFilledMembers) {
+  // HydroDyn.dat FILLED MEMBERS: members 2-4 (D 12, t 0.06) to -6.17 m from -14 m, and 5-7 (D 24,
+  // t 0.06) to -14.89 m from -19.94 m, water 1025 kg/m^3. Hand calculation: 1025 pi 5.94^2 7.83 =
+  // 889,583 kg and 1025 pi 11.94^2 5.05 = 2,318,464 kg; the three of each 9,624,141 kg, with the
+  // steel 3,852,180 kg: 13,476,321 kg (Robertson et al. 2014 Table 3-1: 1.3473e7 kg, the
+  // hand-written case's platform mass).
+  const io::LoadedCase c = io::load_case_text(import_yaml(), (kFst.parent_path() / "x.yaml").string());
+  double m = 0;
+  for (const auto& r : c.system.masses) m += r.mass;
+  EXPECT_NEAR(m, 13476321.0, 30.0);
+  EXPECT_NEAR(m, 1.3473e7, 0.001 * 1.3473e7);
+}
+
+TEST(OpenFastDeck, ImportTakesUnderOneSecond) {
+  const auto t0 = std::chrono::steady_clock::now();
+  io::load_any_case(kFst.string(), {}, allow_all());
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(s, 1.0);
+}
+
+TEST(OpenFastDeck, ApproximationsNeedTheirFlag) {
+  const std::string e = import_error(kFst, {});
+  for (const char* k : {"FlapDOF1", "EdgeDOF", "--allow rigid_blades", "DrTrDOF", "--allow rigid_drivetrain", "YawDOF", "UA_Mod",
+                        "ExctnMod", "--allow excitation_state_space", "DiffQTF"})
+    EXPECT_NE(e.find(k), std::string::npos) << k << " in\n" << e;
+  EXPECT_NE(e.find(kED + ":8 FlapDOF1"), std::string::npos) << e;
+}
+
+TEST(OpenFastDeck, HydroStripForcesStripTheory) {
+  io::DeckImportOptions o = allow_all();
+  o.hydro_strip = true;
+  const std::string y = io::import_deck(kFst.string(), kFst.parent_path().string(), o).yaml;
+  EXPECT_NE(line_with(y, "model: strip").find(kHD + ":5 PotMod"), std::string::npos);
+  EXPECT_EQ(y.find("wamit:"), std::string::npos);
+}
+
+struct BadDeck {
+  const char* name;
+  const char* file;   // in the case folder, or ../5MW_Baseline/...
+  const char* find;   // the line to replace
+  const char* repl;
+  std::vector<std::string> expect;  // substrings of the message
+};
+
+class OpenFastBadDeck : public ::testing::TestWithParam<BadDeck> {};
+
+TEST_P(OpenFastBadDeck, NamesFileLineKey) {
+  const BadDeck& b = GetParam();
+  const fs::path fst = copy_deck(b.name);
+  const fs::path f = fst.parent_path() / b.file;
+  if (std::string(b.repl) == "<delete>") fs::remove(f);
+  else edit_line(f, b.find, b.repl);
+  const std::string e = import_error(fst, allow_all());
+  for (const std::string& s : b.expect) EXPECT_NE(e.find(s), std::string::npos) << "'" << s << "' not in:\n" << e;
+  fs::remove_all(fst.parent_path().parent_path());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Decks, OpenFastBadDeck,
+    ::testing::Values(
+        BadDeck{"missing_ed", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat", "", "<delete>", {".fst:39: EDFile", "does not exist"}},
+        BadDeck{"missing_key", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat", " PtfmMass ", "", {"ElastoDyn.dat: PtfmMass: not found"}},
+        BadDeck{"nan", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat", " PtfmMass ", "   NaN   PtfmMass    - Platform mass (kg)", {"ElastoDyn.dat:80: PtfmMass: expected a finite number, got 'NaN'"}},
+        BadDeck{"beamdyn", "5MW_OC4Semi_WSt_WavesWN.fst", " CompElast ", "   2   CompElast       - x", {".fst:16 CompElast = 2", "BeamDyn"}},
+        BadDeck{"subdyn", "5MW_OC4Semi_WSt_WavesWN.fst", " CompSub ", "   1   CompSub         - x", {".fst:22 CompSub = 1", "SubDyn"}},
+        BadDeck{"map", "5MW_OC4Semi_WSt_WavesWN.fst", " CompMooring ", "   1   CompMooring     - x", {".fst:23 CompMooring = 1", "MAP++"}},
+        BadDeck{"olaf", "NRELOffshrBsline5MW_OC3Hywind_AeroDyn.dat", " Wake_Mod ", "3   Wake_Mod   - x", {"AeroDyn.dat:5 Wake_Mod = 3", "OLAF"}},
+        BadDeck{"wavemod", "SeaState.dat", " WaveMod ", "   9   WaveMod   - x", {"SeaState.dat:16: WaveMod: expected 0 to 7, got 9"}},
+        BadDeck{"wavemod5", "SeaState.dat", " WaveMod ", "   5   WaveMod   - x", {"SeaState.dat:16 WaveMod = 5", "WaveMod 5"}},
+        BadDeck{"joint", "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", "   23         9         42", "   23        99         42           3            3         1.0000      3          1       TRUE",
+                {"HydroDyn.dat:166: MJointID: member 23 names joint 99"}},
+        BadDeck{"propset", "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", "   23         9         42", "   23         9         42           7            3         1.0000      3          1       TRUE",
+                {"HydroDyn.dat:166: MPropSetID: member 23 names property set 7"}},
+        BadDeck{"wamit", "../5MW_Baseline/HydroData/marin_semi.hst", "", "<delete>", {"HydroDyn.dat:14: PotFile", "marin_semi.hst, which does not exist", "--hydro strip"}},
+        BadDeck{"fewjoints", "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", " NJoints ", "            50   NJoints        - x", {"HydroDyn.dat", "NJoints: expected 50 table rows"}},
+        BadDeck{"stc", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ServoDyn.dat", " NumTStC ", "          1   NumTStC      - x", {"ServoDyn.dat", "NumTStC = 1", "StC"}},
+        BadDeck{"linetype", "NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat", "1         main", "1         chain       1         4        835.35      20          -",
+                {"MoorDyn.dat:20: LineType: no line type 'chain'"}},
+        BadDeck{"point", "NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat", "1         main", "1         main       9         4        835.35      20          -",
+                {"MoorDyn.dat:20: AttachA: no point '9'"}},
+        BadDeck{"flag", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat", " GenDOF ", "Maybe         GenDOF      - x", {"ElastoDyn.dat:13: GenDOF: expected True or False, got 'Maybe'"}},
+        BadDeck{"airfoil", "../5MW_Baseline/Airfoils/DU21_A17.dat", "", "<delete>", {"AeroDyn.dat:", "AFNames: the airfoil file '../5MW_Baseline/Airfoils/DU21_A17.dat' does not exist"}},
+        BadDeck{"tower", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat", " TowerHt ", "       5   TowerHt     - x", {"ElastoDyn.dat:64: TowerHt: expected above TowerBsHt"}},
+        BadDeck{"windtype", "../5MW_Baseline/NRELOffshrBsline5MW_InflowWind_Steady8mps.dat", " WindType ", "          2   WindType       - x", {"InflowWind_Steady8mps.dat:5 WindType = 2"}}),
+    [](const ::testing::TestParamInfo<BadDeck>& i) { return std::string(i.param.name); });
