@@ -82,7 +82,7 @@ void map_aerodyn(const DeckFile& fst, const DeckFile& ad, const DeckFile& ed, Co
     R("    dynamic_stall: oye" + src(ad.get(uk)));
   } else if (ua != 0) {
     c.approximate("quasi_steady_airfoils", ad.get(uk),
-                  "UA_Mod " + std::to_string(ua) + " (Beddoes-Leishman): the airfoils are quasi-steady in fowtsim (fowtsim has Oye's model, UA_Mod 6)");
+                  "Beddoes-Leishman unsteady aerodynamics: the airfoils are quasi-steady in fowtsim (fowtsim has Oye's model, UA_Mod 6)");
   }
 
   // Tower influence and drag (TwrElev above MSL -> height from the tower base).

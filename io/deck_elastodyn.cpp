@@ -22,13 +22,13 @@ double same_per_blade(const DeckFile& ed, const std::string& key, int n, Context
 void map_elastodyn(const DeckFile& /*fst*/, const DeckFile& ed, Context& c) {
   // Degrees of freedom.
   for (const char* k : {"FlapDOF1", "FlapDOF2", "EdgeDOF"})
-    if (ed.flag(k)) c.approximate("rigid_blades", ed.get(k), std::string(k) + " = True: the blades are rigid in fowtsim");
+    if (ed.flag(k)) c.approximate("rigid_blades", ed.get(k), "the blades are rigid in fowtsim");
   if (ed.has("PitchDOF") && ed.flag("PitchDOF")) c.refuse(ed.get("PitchDOF"), "pitch-actuator DOF not supported");
   if (ed.flag("DrTrDOF"))
-    c.approximate("rigid_drivetrain", ed.get("DrTrDOF"), "DrTrDOF = True: the drivetrain is torsionally rigid in fowtsim");
+    c.approximate("rigid_drivetrain", ed.get("DrTrDOF"), "the drivetrain is torsionally rigid in fowtsim");
   if (!ed.flag("GenDOF")) c.refuse(ed.get("GenDOF"), "a fixed rotor speed (GenDOF False) is not supported");
   if (ed.flag("YawDOF"))
-    c.approximate("fixed_yaw", ed.get("YawDOF"), "YawDOF = True: the nacelle yaw is fixed at NacYaw in fowtsim (no yaw spring/DOF)");
+    c.approximate("fixed_yaw", ed.get("YawDOF"), "the nacelle yaw is fixed at NacYaw in fowtsim (no yaw DOF)");
   if (ed.number("NacYaw") != 0.0) c.refuse(ed.get("NacYaw"), "a nacelle yaw other than 0 is not supported");
   const bool fa1 = ed.flag("TwFADOF1"), fa2 = ed.flag("TwFADOF2"), ss1 = ed.flag("TwSSDOF1"), ss2 = ed.flag("TwSSDOF2");
   if (fa2 && !fa1) c.refuse(ed.get("TwFADOF2"), "a second fore-aft tower mode without the first is not supported");
@@ -114,7 +114,7 @@ void map_elastodyn(const DeckFile& /*fst*/, const DeckFile& ed, Context& c) {
   for (int i = 0; i < 8; ++i)
     if (ed.number(ikey[i]) != 0.0) c.out.add("simulation_initial", "    " + std::string(iname[i]) + ": " + num(ed.number(ikey[i])) + src(ed.get(ikey[i])));
   for (const char* k : {"OoPDefl", "IPDefl"})
-    if (ed.number(k) != 0.0) c.approximate("rigid_blades", ed.get(k), std::string(k) + ": an initial blade deflection is dropped with rigid blades");
+    if (ed.number(k) != 0.0) c.approximate("rigid_blades", ed.get(k), "an initial blade deflection is dropped with rigid blades");
   if (ed.number("Azimuth") != 0.0) c.refuse(ed.get("Azimuth"), "an initial azimuth other than 0 is not mapped yet");
   const double rpm = ed.number("RotSpeed");
   if (rpm < 0) ed.fail(ed.get("RotSpeed").line, "RotSpeed", "expected >= 0 rpm");

@@ -132,7 +132,7 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
       else if (has(".ssexctn")) {
         excitation = "state_space";
         c.approximate("excitation_state_space", hd.get("ExctnMod"),
-                      "ExctnMod 1 needs " + root.string() + ".3, absent: the state-space excitation fit " + root.filename().string() + ".ssexctn (ExctnMod 2) is used");
+                      "needs " + root.string() + ".3, absent: the state-space excitation fit " + root.filename().string() + ".ssexctn (ExctnMod 2) is used");
       } else {
         hd.fail(hd.get("ExctnMod").line, "ExctnMod", "ExctnMod 1 needs the WAMIT file " + root.string() + ".3, which does not exist");
       }
@@ -161,7 +161,7 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
     H("    excitation: {method: " + excitation + "}" + src(hd.get("ExctnMod")));
     for (const char* k : {"MnDrift", "NewmanApp", "DiffQTF", "SumQTF"})
       if (hd.has(k) && hd.integer(k) != 0)
-        c.approximate("first_order_waves", hd.get(k), std::string(k) + " " + hd.text(k) + ": the second-order wave loads are left out");
+        c.approximate("first_order_waves", hd.get(k), "the second-order wave loads are left out");
   } else {
     H("    model: strip" + src(hd.get("PotMod")));
   }

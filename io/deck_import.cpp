@@ -59,10 +59,10 @@ void Context::refuse(const DeckValue& v, const std::string& why) { refused.push_
 
 void Context::approximate(const std::string& name, const DeckValue& v, const std::string& what) {
   if (opt.allow.count(name)) {
-    approximations.push_back(name + ": " + what + " (" + v.where() + ")");
+    approximations.push_back(name + ": " + v.where() + " = " + (v.values.empty() ? "" : v.values.front()) + ": " + what);
     return;
   }
-  refuse(v, what + ": fowtsim can approximate it; run with --allow " + name + " to accept");
+  refuse(v, what + "; fowtsim can approximate it: run with --allow " + name + " to accept");
 }
 
 void Context::throw_if_refused() const {
@@ -79,7 +79,10 @@ std::string fowtsim_channel(const std::string& name) {
       "PtfmTVyi", "PtfmTVzi", "PtfmRVxi", "PtfmRVyi", "PtfmRVzi", "HydroFxi", "HydroFyi", "HydroFzi", "HydroMxi",
       "HydroMyi", "HydroMzi", "RotSpeed", "GenSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust", "RotTorq", "RtAeroCp",
       "TTDspFA", "TTDspSS", "TwrBsFxt", "TwrBsFyt", "TwrBsFzt", "TwrBsMxt", "TwrBsMyt", "TwrBsMzt", "YawBrTAxp",
-      "FAIRTEN1", "FAIRTEN2", "FAIRTEN3", "ANCHTEN1", "ANCHTEN2", "ANCHTEN3"};
+      "FAIRTEN1", "FAIRTEN2", "FAIRTEN3", "ANCHTEN1", "ANCHTEN2", "ANCHTEN3",
+      // potential flow only (io/deck_import.cpp drops them from a strip hull)
+      "B1WvsFxi", "B1WvsFyi", "B1WvsFzi", "B1WvsMxi", "B1WvsMyi", "B1WvsMzi", "B1HdSFxi", "B1HdSFyi", "B1HdSFzi",
+      "B1HdSMxi", "B1HdSMyi", "B1HdSMzi", "B1RdtFxi", "B1RdtFyi", "B1RdtFzi", "B1RdtMxi", "B1RdtMyi", "B1RdtMzi"};
   auto up = [](std::string s) {
     for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
     return s;
@@ -175,7 +178,9 @@ DeckImport import_deck(const std::string& fst_path, const std::string& case_dir,
     for (const std::string& e : sec["channels"]) {
       const std::string n = e.substr(0, e.find('|'));
       const std::string f = deck::fowtsim_channel(n);
-      if (f.empty()) dropped.push_back(n + " (" + e.substr(e.find('|') + 1) + ")");
+      const bool pf = std::find(sec["hull"].begin(), sec["hull"].end(), std::string()) == sec["hull"].end() &&
+                      !sec["hull"].empty() && sec["hull"].front().find("model: potential_flow") != std::string::npos;
+      if (f.empty() || (f.rfind("B1", 0) == 0 && !pf)) dropped.push_back(n + " (" + e.substr(e.find('|') + 1) + ")");
       else if (std::find(chans.begin(), chans.end(), f) == chans.end()) chans.push_back(f);
     }
     if (c.out.sections.count("rotor") == 0) chans.erase(std::remove_if(chans.begin(), chans.end(), [](const std::string& n) {

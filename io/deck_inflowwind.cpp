@@ -7,6 +7,7 @@ namespace fowt::io::deck {
 void map_inflowwind(const DeckFile& ifw, Context& c) {
   auto W = [&](const std::string& l) { c.out.add("wind", l); };
   const long type = ifw.integer("WindType");
+  for (const std::string& n : ifw.out_list("OutList")) c.out.add("channels", n + "|" + ifw.name());
   if (ifw.number("PropagationDir") != 0.0) c.refuse(ifw.get("PropagationDir"), "a wind direction other than 0 is not mapped yet");
   if (ifw.number("VFlowAng") != 0.0) c.refuse(ifw.get("VFlowAng"), "an upflow angle other than 0 is not mapped yet");
   if (type == 1) {

@@ -64,6 +64,12 @@ void map_seastate(const DeckFile& ss, Context& c) {
     c.notes.push_back(ss.get("WaveSeed(1)").where() + ": the random phases are fowtsim's own (the same spectrum, not OpenFAST's realisation)");
   }
   for (const std::string& n : ss.out_list("OutList")) c.out.add("channels", n + "|" + ss.name());
+  for (const std::string& l : ss.lines())
+    if (l.rfind("--", 0) == 0 && l.find("OUTPUT CHANNELS") != std::string::npos) {
+      for (const auto& row : ss.section("OUTPUT CHANNELS", 0))
+        for (const std::string& n : row.second) c.out.add("channels", n + "|" + ss.name());
+      break;
+    }
 }
 
 }  // namespace fowt::io::deck

@@ -59,6 +59,7 @@ int DeckFile::find(const std::string& key) const {
   // a whole token after at least one value token (a list of values may come first: "0, 0, 0 NacCenB").
   const std::string k = lower(key);
   for (std::size_t i = 0; i < lines_.size(); ++i) {
+    if (lines_[i].rfind("--", 0) == 0 || lines_[i].rfind("==", 0) == 0) continue;  // a section title
     const std::vector<std::string> t = deck_tokens(lines_[i]);
     const std::size_t lim = std::min<std::size_t>(t.size(), 8);
     for (std::size_t j = 1; j < lim; ++j) {
@@ -163,7 +164,12 @@ std::vector<std::pair<int, std::vector<std::string>>> DeckFile::section(const st
 
 std::vector<std::string> DeckFile::out_list(const std::string& key) const {
   std::vector<std::string> names;
-  const int i = find(key);
+  // The OutList line has no value: its first word is the key.
+  int i = -1;
+  for (std::size_t q = 0; q < lines_.size() && i < 0; ++q) {
+    const std::vector<std::string> t = deck_tokens(lines_[q]);
+    if (!t.empty() && lower(t[0]) == lower(key)) i = static_cast<int>(q);
+  }
   if (i < 0) return names;
   for (std::size_t j = static_cast<std::size_t>(i) + 1; j < lines_.size(); ++j) {
     if (lower(lines_[j]).rfind("end", 0) == 0 || lines_[j].rfind("---", 0) == 0 || lines_[j].rfind("===", 0) == 0) break;
