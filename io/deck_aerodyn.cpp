@@ -102,7 +102,7 @@ void map_aerodyn(const DeckFile& fst, const DeckFile& ad, const DeckFile& ed, Co
       if (row.second.size() < 3 || !openfast_text::parse_double(row.second[0], z) || !openfast_text::parse_double(row.second[1], dd) ||
           !openfast_text::parse_double(row.second[2], cc))
         ad.fail(row.first, "NumTwrNds", "expected a row TwrElev TwrDiam TwrCd ... of numbers");
-      h += (h.empty() ? "" : ", ") + num(z - base);
+      h += (h.empty() ? "" : ", ") + numc(z - base);
       d += (d.empty() ? "" : ", ") + num(dd);
       cd += (cd.empty() ? "" : ", ") + num(cc);
     }

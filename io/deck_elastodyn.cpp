@@ -72,7 +72,7 @@ void map_elastodyn(const DeckFile& /*fst*/, const DeckFile& ed, Context& c) {
   }
   auto T = [&](const std::string& l) { c.out.add("tower", l); };
   T("  table: " + c.rel(twr) + src(ed.get("TwrFile")));
-  T("  height: " + num(tower_ht - tower_bs) + src(ed, ed.get("TowerHt").line, "TowerHt - TowerBsHt (line " + std::to_string(ed.get("TowerBsHt").line) + ")"));
+  T("  height: " + numc(tower_ht - tower_bs) + src(ed, ed.get("TowerHt").line, "TowerHt - TowerBsHt (line " + std::to_string(ed.get("TowerBsHt").line) + ")"));
   T("  base: [0, 0, " + num(tower_bs) + "]" + src(ed.get("TowerBsHt")));
   T("  n_elements: " + std::to_string(ed.integer("TwrNodes")) + src(ed.get("TwrNodes")));
   T("  modes: {fore_aft: " + std::to_string(int(fa1) + int(fa1 && fa2)) + ", side_side: " + std::to_string(int(ss1) + int(ss1 && ss2)) + "}" +

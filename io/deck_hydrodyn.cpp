@@ -295,7 +295,7 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
       if (joint_uses[e == 0 ? j1 : j2] > 1)
         c.refuse(hd.get("NJoints"), "joint " + std::to_string(e == 0 ? j1 : j2) + " (line " + std::to_string(j.line) +
                                         ") has axial coefficients and joins several members: not mapped yet");
-      m += std::string(", axial_") + (e == 0 ? "a" : "b") + ": {cd: " + num(axcd / 2.0) + (drag_only ? "" : ", ca: " + num(axca)) + "}";
+      m += std::string(", axial_") + (e == 0 ? "a" : "b") + ": {cd: " + numc(axcd / 2.0) + (drag_only ? "" : ", ca: " + num(axca)) + "}";
     }
     m += ", strip_length: " + num(mt.number(r, "MDivSize")) + "}";
     H(m + src(hd, line, "member " + std::to_string(id) + " (joints :" + std::to_string(a.line) + ", :" + std::to_string(b.line) +
@@ -332,8 +332,8 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
       const double ri = pr.first / 2.0 - pr.second, h = zhi - zlo;
       const double mass = dens * 3.14159265358979323846 * ri * ri * h;
       const double ixx = mass * (3 * ri * ri + h * h) / 12.0, izz = mass * ri * ri / 2.0;
-      c.out.add("platform_masses", "    - {name: " + quote("ballast in member " + std::to_string(mid)) + ", mass: " + num(mass) + ", cog: [" + num(a.x) +
-                                       ", " + num(a.y) + ", " + num((zlo + zhi) / 2) + "], inertia: [" + num(ixx) + ", " + num(ixx) + ", " + num(izz) +
+      c.out.add("platform_masses", "    - {name: " + quote("ballast in member " + std::to_string(mid)) + ", mass: " + numc(mass) + ", cog: [" + num(a.x) +
+                                       ", " + num(a.y) + ", " + numc((zlo + zhi) / 2) + "], inertia: [" + numc(ixx) + ", " + numc(ixx) + ", " + numc(izz) +
                                        "]}" + src(hd, row.first, "filled group " + std::to_string(r + 1) + ": rho " + num(dens) + " x pi (D/2 - t)^2 x (" +
                                                                       num(zhi) + " - " + num(zlo) + "), member :" + std::to_string(mt.rows[k].first)));
     }

@@ -14,6 +14,9 @@ namespace fowt::io::deck {
 
 /// Shortest text that reads back as exactly `x`.
 std::string num(double x);
+/// A value computed from the deck's decimals (94.4 / 100, 87.6 - 10): 15 significant digits, so
+/// that 0.9440000000000001 is written 0.944, as the deck's author meant.
+std::string numc(double x);
 /// " # FILE:LINE KEY" for the comment beside a key.
 std::string src(const DeckValue& v);
 std::string src(const DeckFile& f, int line, const std::string& what);

@@ -50,9 +50,9 @@ void map_seastate(const DeckFile& ss, Context& c) {
       gamma = ss.number("WavePkShp");
     }
     E("    - {type: jonswap, hs: " + num(hs) + ", tp: " + num(tp) + ", gamma: " + num(gamma) + ", direction_deg: " + dir +
-      ", cutoff_hz: [" + num(lo / two_pi) + ", " + num(hi / two_pi) + "]}" + src(g));
+      ", cutoff_hz: [" + numc(lo / two_pi) + ", " + numc(hi / two_pi) + "]}" + src(g));
   } else {
-    E("    - {type: white_noise, hs: " + num(hs) + ", band_hz: [" + num(lo / two_pi) + ", " + num(hi / two_pi) + "], direction_deg: " + dir + "}");
+    E("    - {type: white_noise, hs: " + num(hs) + ", band_hz: [" + numc(lo / two_pi) + ", " + numc(hi / two_pi) + "], direction_deg: " + dir + "}");
   }
   const double tmax = ss.number("WaveTMax");
   if (!(tmax > 0)) ss.fail(ss.get("WaveTMax").line, "WaveTMax", "expected > 0 s");

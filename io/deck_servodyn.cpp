@@ -8,7 +8,7 @@ namespace fowt::io::deck {
 void map_servodyn(const DeckFile& sd, const DeckFile& /*ed*/, Context& c) {
   const long pc = sd.integer("PCMode"), vs = sd.integer("VSContrl");
   for (const std::string& n : sd.out_list("OutList")) c.out.add("channels", n + "|" + sd.name());
-  c.out.add("drivetrain", "    generator_efficiency: " + num(sd.number("GenEff") / 100.0) + src(sd.get("GenEff")) + " / 100");
+  c.out.add("drivetrain", "    generator_efficiency: " + numc(sd.number("GenEff") / 100.0) + src(sd.get("GenEff")) + " / 100");
   if (sd.integer("YCMode") != 0) c.refuse(sd.get("YCMode"), "yaw control is not supported");
   if (sd.integer("HSSBrMode") != 0) c.refuse(sd.get("HSSBrMode"), "an HSS brake model is not mapped yet");
   if (sd.has("AfCmode") && sd.integer("AfCmode") != 0) c.refuse(sd.get("AfCmode"), "airfoil (flap) control is not supported");

@@ -106,11 +106,11 @@ TEST(OpenFastDeck, ImportedValuesAreTheDecks) {
   // tower height TowerHt 87.6 - TowerBsHt 10 = 77.6 (the hand-written tower_oc4.yaml's 77.6)
   EXPECT_NE(line_with(y, "height: 77.6").find(kED + ":64 TowerHt"), std::string::npos);
   // ServoDyn.dat:21 GenEff 94.4 % -> 0.944 (hand-written case: generator_efficiency 0.944)
-  EXPECT_NE(line_with(y, "generator_efficiency: 0.944").find("ServoDyn.dat:21 GenEff"), std::string::npos);
+  EXPECT_NE(line_with(y, "generator_efficiency: 0.944  #").find("ServoDyn.dat:21 GenEff"), std::string::npos);
   // InflowWind:14 HWindSpeed 8 (hand-written: speed_mps 8)
   EXPECT_NE(line_with(y, "speed_mps: 8").find("InflowWind_Steady8mps.dat:14 HWindSpeed"), std::string::npos);
   // SeaState.dat:20 WaveHs 1.788414471, :18 WaveTMax 600; band 0.314159 / 2 pi .. 1.570796 / 2 pi Hz
-  EXPECT_NE(line_with(y, "white_noise, hs: 1.788414471").find("band_hz: [0.04999998"), std::string::npos);
+  EXPECT_NE(line_with(y, "white_noise, hs: 1.788414471").find("band_hz: [0.0499999577668068, 0.249999947988977]"), std::string::npos);
   EXPECT_NE(line_with(y, "wave_repeat_period: 600").find("SeaState.dat:18 WaveTMax"), std::string::npos);
   // HydroDyn.dat:5 PotMod 1 -> potential flow, :20 PtfmVol0 13917
   EXPECT_NE(line_with(y, "model: potential_flow").find(kHD + ":5 PotMod"), std::string::npos);
@@ -122,7 +122,7 @@ TEST(OpenFastDeck, ImportedValuesAreTheDecks) {
   EXPECT_NE(cap.find("end_a: [14.43375, 25, -20]"), std::string::npos) << cap;
   EXPECT_NE(cap.find("axial_a: {cd: 4.8}"), std::string::npos) << cap;
   EXPECT_NE(cap.find(kHD + ":166 member 23"), std::string::npos) << cap;
-  // Main column (member 1, MemberCd1 0.56 at :131): drag only under PropPot TRUE
+  // Main column (member 1, MemberCd1 0.56 at :130): drag only under PropPot TRUE
   EXPECT_NE(line_with(y, "\"Main Column\"").find("diameter: 6.5, cd: 0.56, strip_length: 1}"), std::string::npos);
   // MoorDyn.dat:7 line type main: D 0.0766, 113.35 kg/m, EA 7.536E8, Cd 2, Ca 0.8, CdAx 0.4, CaAx 0.25
   EXPECT_NE(line_with(y, "name: main").find("diameter: 0.0766, mass_per_length: 113.35, ea: 753600000, cd: 2, ca: 0.8, cd_axial: 0.4, ca_axial: 0.25"),
@@ -135,13 +135,13 @@ TEST(OpenFastDeck, ImportedValuesAreTheDecks) {
 TEST(OpenFastDeck, BallastOfTheFilledMembers) {
   // HydroDyn.dat FILLED MEMBERS: members 2-4 (D 12, t 0.06) to -6.17 m from -14 m, and 5-7 (D 24,
   // t 0.06) to -14.89 m from -19.94 m, water 1025 kg/m^3. Hand calculation: 1025 pi 5.94^2 7.83 =
-  // 889,583 kg and 1025 pi 11.94^2 5.05 = 2,318,464 kg; the three of each 9,624,141 kg, with the
-  // steel 3,852,180 kg: 13,476,321 kg (Robertson et al. 2014 Table 3-1: 1.3473e7 kg, the
+  // 889,628 kg and 1025 pi 11.94^2 5.05 = 2,318,322 kg; the three of each 9,623,850 kg, with the
+  // steel 3,852,180 kg: 13,476,030 kg (Robertson et al. 2014 Table 3-1: 1.3473e7 kg, the
   // hand-written case's platform mass).
   const io::LoadedCase c = io::load_case_text(import_yaml(), (kFst.parent_path() / "x.yaml").string());
   double m = 0;
-  for (const auto& r : c.system.masses) m += r.mass;
-  EXPECT_NEAR(m, 13476321.0, 30.0);
+  for (const auto& r : c.system.masses) m += r.mass_kg;
+  EXPECT_NEAR(m, 13476030.0, 1.0);
   EXPECT_NEAR(m, 1.3473e7, 0.001 * 1.3473e7);
 }
 
@@ -192,15 +192,15 @@ TEST_P(OpenFastBadDeck, NamesFileLineKey) {
 INSTANTIATE_TEST_SUITE_P(
     Decks, OpenFastBadDeck,
     ::testing::Values(
-        BadDeck{"missing_ed", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat", "", "<delete>", {".fst:39: EDFile", "does not exist"}},
+        BadDeck{"missing_ed", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat", "", "<delete>", {".fst:37: EDFile", "does not exist"}},
         BadDeck{"missing_key", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat", " PtfmMass ", "", {"ElastoDyn.dat: PtfmMass: not found"}},
         BadDeck{"nan", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat", " PtfmMass ", "   NaN   PtfmMass    - Platform mass (kg)", {"ElastoDyn.dat:80: PtfmMass: expected a finite number, got 'NaN'"}},
         BadDeck{"beamdyn", "5MW_OC4Semi_WSt_WavesWN.fst", " CompElast ", "   2   CompElast       - x", {".fst:16 CompElast = 2", "BeamDyn"}},
         BadDeck{"subdyn", "5MW_OC4Semi_WSt_WavesWN.fst", " CompSub ", "   1   CompSub         - x", {".fst:22 CompSub = 1", "SubDyn"}},
         BadDeck{"map", "5MW_OC4Semi_WSt_WavesWN.fst", " CompMooring ", "   1   CompMooring     - x", {".fst:23 CompMooring = 1", "MAP++"}},
-        BadDeck{"olaf", "NRELOffshrBsline5MW_OC3Hywind_AeroDyn.dat", " Wake_Mod ", "3   Wake_Mod   - x", {"AeroDyn.dat:5 Wake_Mod = 3", "OLAF"}},
-        BadDeck{"wavemod", "SeaState.dat", " WaveMod ", "   9   WaveMod   - x", {"SeaState.dat:16: WaveMod: expected 0 to 7, got 9"}},
-        BadDeck{"wavemod5", "SeaState.dat", " WaveMod ", "   5   WaveMod   - x", {"SeaState.dat:16 WaveMod = 5", "WaveMod 5"}},
+        BadDeck{"olaf", "NRELOffshrBsline5MW_OC3Hywind_AeroDyn.dat", " Wake_Mod ", "3   Wake_Mod   - x", {"AeroDyn.dat:6 Wake_Mod = 3", "OLAF"}},
+        BadDeck{"wavemod", "SeaState.dat", "WaveMod        - Incident", "   9   WaveMod   - x", {"SeaState.dat:16: WaveMod: expected 0 to 7, got 9"}},
+        BadDeck{"wavemod5", "SeaState.dat", "WaveMod        - Incident", "   5   WaveMod   - x", {"SeaState.dat:16 WaveMod = 5", "WaveMod 5"}},
         BadDeck{"joint", "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", "   23         9         42", "   23        99         42           3            3         1.0000      3          1       TRUE",
                 {"HydroDyn.dat:166: MJointID: member 23 names joint 99"}},
         BadDeck{"propset", "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", "   23         9         42", "   23         9         42           7            3         1.0000      3          1       TRUE",
