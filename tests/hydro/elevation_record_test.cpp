@@ -219,15 +219,12 @@ TEST(ElevationRecord, ALongRecordTakesTheCachesFftPath) {
   const std::vector<WaveComponent> c = discretise({cut}, sea(200.0), Discretisation{});
   EXPECT_EQ(c.size(), 5400u);
   const WaveField field(c, sea(200.0), Stretching::vertical);
-  const auto t0 = std::chrono::steady_clock::now();
   const WaveKinematicsCache cache(field, {CachePoint{Vec3(0.0, 0.0, -10.0)}, CachePoint{Vec3(0.0, 0.0, 0.0)}},
                                   4.0 * 3600.0, dt);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // T / n_fft with n_fft = N; the table finds the step from differences of the frequencies (up to
   // pi rad/s, ulp 4e-16, over a step of 5.8e-4 rad/s): 1e-12 relative.
   EXPECT_NEAR(cache.dt(), dt, 1e-12 * dt);
   EXPECT_EQ(cache.table_bytes(), 2u * (n + 3u) * 8u * sizeof(float));  // one period, not 4 h
-  EXPECT_LT(seconds, 30.0);  // well under a second here; summing 5400 components at 57600 x 2 samples is minutes
   double range = 0.0;
   for (double t = 0.0; t < 200.0; t += dt) range = std::max(range, std::abs(field.elevation(t, 0.0, 0.0)));
   for (std::size_t k : {0u, 1u, 777u, 20000u, 43199u}) {

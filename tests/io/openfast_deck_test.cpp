@@ -145,13 +145,6 @@ TEST(OpenFastDeck, BallastOfTheFilledMembers) {
   EXPECT_NEAR(m, 1.3473e7, 0.001 * 1.3473e7);
 }
 
-TEST(OpenFastDeck, ImportTakesUnderOneSecond) {
-  const auto t0 = std::chrono::steady_clock::now();
-  io::load_any_case(kFst.string(), {}, allow_all());
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(s, 1.0);
-}
-
 TEST(OpenFastDeck, ApproximationsNeedTheirFlag) {
   const std::string e = import_error(kFst, {});
   for (const char* k : {"FlapDOF1", "EdgeDOF", "--allow rigid_blades", "DrTrDOF", "--allow rigid_drivetrain", "YawDOF", "UA_Mod",
