@@ -182,6 +182,10 @@ struct Simulation::Stepper {
 
 Simulation::~Simulation() = default;
 
+double Simulation::rotor_speed(const DynamicState& s) const {
+  return platform_->rotor() ? s.v(platform_->rotor_vel_index()) : 0.0;
+}
+
 bool Simulation::done() const { return stepper_ && stepper_->over; }
 double Simulation::time_s() const { return stepper_ ? stepper_->s.t_s : 0.0; }
 
@@ -243,8 +247,7 @@ void Simulation::start(OutputSink* sink) {
   try {
     if (control_) {
       platform_->evaluate(s.t_s, s.q, s.v, M_, F_);
-      control_->start(s.t_s, platform_->rotor() ? s.v(platform_->rotor_vel_index()) : 0.0,
-                      platform_->snapshot().rotor.hub_wind_ms);
+      control_->start(s.t_s, rotor_speed(s), platform_->snapshot().rotor.hub_wind_ms);
     }
     apply_overrides();
     std::visit([&](auto& i) {
@@ -269,8 +272,7 @@ void Simulation::after_step(Stepper& st) {
     if (on_event_) on_event_(st.sum.events.back());
   };
   if (control_) {
-    const double omega = platform_->rotor() ? s.v(platform_->rotor_vel_index()) : 0.0;
-    if (auto e = control_->after_step(s.t_s, omega, platform_->snapshot().rotor.hub_wind_ms,
+    if (auto e = control_->after_step(s.t_s, rotor_speed(s), platform_->snapshot().rotor.hub_wind_ms,
                                       s.q(platform_->rotor_pos_index()))) {
       st.sum.events.push_back(*e);
       st.sum.event_log.push_back({s.t_s, "controller", *e});
@@ -341,9 +343,7 @@ RunSummary Simulation::finish() {
   st.over = true;
   st.sum.stats = st.stats();
   const DynamicState& s = st.s;
-  if (control_)
-    control_->finish(s.t_s, platform_->rotor() ? s.v(platform_->rotor_vel_index()) : 0.0,
-                     platform_->snapshot().rotor.hub_wind_ms);
+  if (control_) control_->finish(s.t_s, rotor_speed(s), platform_->snapshot().rotor.hub_wind_ms);
   if (st.sink) st.sink->flush();
   st.sum.t_reached_s = s.t_s;
   st.sum.wall_s = seconds_since(st.t0);

@@ -93,6 +93,7 @@ class Simulation {
   void setup_rotor(const RigidMotion& pose0, std::unique_ptr<control::Controller> ctrl);
   void after_step(Stepper& st);
   void apply_overrides();
+  double rotor_speed(const DynamicState& s) const;  ///< [rad/s], 0 without a rotor
 
   SystemDefinition def_;
   std::unique_ptr<FloatingPlatform> platform_;

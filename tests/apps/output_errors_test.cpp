@@ -17,39 +17,14 @@
 
 #include "io/openfast_out.hpp"
 #include "support/cli.hpp"
+#include "support/small_cases.hpp"
 
 namespace {
 namespace fs = std::filesystem;
 using fowt::test::fresh_temp_dir;
 using fowt::test::slurp;
 
-/// One column, one rigid mass, three chains, a small regular wave, 1 s (tests/apps/bad_input_test.cpp's baseline).
-const std::string kCase =
-    "fowtsim: 1\n"
-    "environment:\n"
-    "  water_depth: 100\n"
-    "  waves:\n"
-    "    - {type: regular, height: 1.0, period: 10.0, direction_deg: 0}\n"
-    "platform:\n"
-    "  masses:\n"
-    "    - {name: body, mass: 1.61e6, cog: [0, 0, -12], inertia: [1.3e8, 1.3e8, 2.0e7]}\n"
-    "  hull:\n"
-    "    strip_length: 1.0\n"
-    "    members:\n"
-    "      - {name: column, end_a: [0, 0, -20], end_b: [0, 0, 10], diameter: 10, cd: 0.6, ca: 1.0}\n"
-    "mooring:\n"
-    "  model: quasi_static\n"
-    "  line_types:\n"
-    "    - {name: chain, diameter: 0.0766, mass_per_length: 113.35, ea: 7.536e8}\n"
-    "  lines:\n"
-    "    - {name: line1, type: chain, anchor: [400, 0, -100], fairlead: [5, 0, -14], length: 420}\n"
-    "    - {name: line2, type: chain, anchor: [-200, 346.41, -100], fairlead: [-2.5, 4.33, -14], length: 420}\n"
-    "    - {name: line3, type: chain, anchor: [-200, -346.41, -100], fairlead: [-2.5, -4.33, -14], length: 420}\n"
-    "simulation:\n"
-    "  dt: 0.1\n"
-    "  t_end: 1\n"
-    "outputs:\n"
-    "  channels: [Time, PtfmSurge, PtfmHeave, PtfmPitch, FAIRTEN1]\n";
+const std::string kCase = fowt::test::moored_column_case();
 
 struct Result {
   int status = -1;  ///< exit status; -1 if killed by a signal

@@ -22,6 +22,7 @@
 #include "io/case_file.hpp"
 #include "support/capture_sink.hpp"
 #include "support/temp_input.hpp"
+#include "support/small_cases.hpp"
 
 using namespace fowt;
 
@@ -31,23 +32,7 @@ const std::string kSource = FOWT_SOURCE_DIR;
 
 // A minimal valid case (one column, linear mooring) whose one wave system is `wave`.
 std::string case_with(const std::string& wave) {
-  return "fowtsim: 1\n"
-         "title: elevation_series reader test\n"
-         "environment:\n"
-         "  water_depth: 150\n"
-         "  waves:\n"
-         "    - " + wave + "\n"
-         "platform:\n"
-         "  masses:\n"
-         "    - {name: body, mass: 1.61e6, cog: [0, 0, -12], inertia: [1.3e8, 1.3e8, 2.0e7]}\n"
-         "  hull:\n"
-         "    members:\n"
-         "      - {name: column, end_a: [0, 0, -20], end_b: [0, 0, 10], diameter: 10, cd: 0.6, ca: 1.0}\n"
-         "mooring:\n"
-         "  model: linear\n"
-         "  stiffness: [[1e5, 0, 0, 0, 0, 0], [0, 1e5, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0],\n"
-         "              [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 1e7]]\n"
-         "simulation: {dt: 0.1, t_end: 1}\n";
+  return fowt::test::column_case_with_wave(wave, "elevation_series reader test");
 }
 
 // The case `case_with(wave)` written beside the record files of this test and loaded from there.
