@@ -33,6 +33,7 @@ Action add_stats(CLI::App& cli);
 Action add_psd(CLI::App& cli);
 Action add_rao(CLI::App& cli);
 Action add_fatigue(CLI::App& cli);  // apps/cmd_fatigue.cpp
+Action add_compare(CLI::App& cli);  // apps/cmd_compare.cpp
 
 /// The OpenFAST-deck options of `import`, `run` and `check` (--allow NAME, --hydro strip), and
 /// their checked values (apps/cmd_import.cpp).

@@ -105,6 +105,47 @@ struct Joint {
 
 }  // namespace
 
+/// HydroDyn's second-order platform loads: DiffQTF (a full difference-frequency QTF) and NewmanApp
+/// (Newman's approximation) from WAMIT's .10d/.11d/.12d, as `platform.wave_drift` (method full /
+/// newman); the mean drift alone (MnDrift), Newman or MnDrift from the .7/.8/.9 files, and the
+/// sum-frequency loads (SumQTF) have no fowtsim model: approximations (`first_order_waves`).
+void map_second_order(const DeckFile& hd, const std::filesystem::path& root, Context& c) {
+  auto given = [&](const char* k) { return hd.has(k) && hd.integer(k) != 0; };
+  for (const char* k : {"MnDrift", "NewmanApp", "DiffQTF", "SumQTF"})
+    if (given(k)) {
+      const long v = hd.integer(k);
+      const bool sum = std::string(k) == "SumQTF";
+      if (v < 7 || v > 12 || (sum && v < 10) || (std::string(k) == "DiffQTF" && v < 10))
+        hd.fail(hd.get(k).line, k, std::string("expected 0 or ") + (sum || std::string(k) == "DiffQTF" ? "10, 11 or 12" : "7 to 12") + ", got " + std::to_string(v));
+    }
+  const char* method = given("DiffQTF") ? "DiffQTF" : (given("NewmanApp") && hd.integer("NewmanApp") >= 10 ? "NewmanApp" : nullptr);
+  for (const char* k : {"MnDrift", "NewmanApp", "DiffQTF"})
+    if (given(k) && (method == nullptr || std::string(k) != method))
+      c.approximate("first_order_waves", hd.get(k),
+                    std::string(k) == "MnDrift" ? "the mean drift alone (without its slow variation) has no fowtsim model: left out"
+                                                : "Newman's approximation from the mean-drift files .7/.8/.9 is not read: left out");
+  if (given("SumQTF")) c.approximate("first_order_waves", hd.get("SumQTF"), "the sum-frequency wave loads are left out");
+  if (method == nullptr) return;
+  if (c.diff_cutoff_rads < 0 && hd.has("WvHiCOffD")) {  // HydroDyn before SeaState (v3.5) holds the waves' keys
+    c.diff_cutoff_rads = hd.number("WvHiCOffD");
+    c.diff_cutoff_where = hd.get("WvHiCOffD").where();
+  }
+  const DeckValue v = hd.get(method);
+  const std::string ext = std::to_string(hd.integer(method));
+  const std::filesystem::path qtf = root.string() + "." + ext + "d";
+  if (!std::filesystem::is_regular_file(qtf)) {
+    c.approximate("first_order_waves", v, "needs " + qtf.string() + ", absent: the second-order wave loads are left out");
+    return;
+  }
+  c.files.push_back(qtf.string());
+  std::string l = "  wave_drift: {qtf: " + c.rel(qtf) + ", ulen: " + num(hd.number("WAMITULEN")) + ", method: " +
+                  (std::string(method) == "DiffQTF" ? "full" : "newman");
+  if (std::string(method) == "DiffQTF" && c.diff_cutoff_rads > 0) l += ", max_difference: " + num(c.diff_cutoff_rads);
+  l += "}" + src(v);
+  if (std::string(method) == "DiffQTF" && c.diff_cutoff_rads > 0) l += "; max_difference " + c.diff_cutoff_where;
+  c.out.add("platform_additional", l);
+}
+
 void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
   auto H = [&](const std::string& l) { c.out.add("hull", l); };
   const double rho = fst.number("WtrDens");
@@ -159,9 +200,7 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
     H("    displaced_volume: " + num(hd.number("PtfmVol0")) + src(hd.get("PtfmVol0")));
     H("    radiation: " + radiation + src(hd.get("RdtnMod")) + (rd == 1 ? ", RdtnTMax :" + std::to_string(hd.get("RdtnTMax").line) : ""));
     H("    excitation: {method: " + excitation + "}" + src(hd.get("ExctnMod")));
-    for (const char* k : {"MnDrift", "NewmanApp", "DiffQTF", "SumQTF"})
-      if (hd.has(k) && hd.integer(k) != 0)
-        c.approximate("first_order_waves", hd.get(k), "the second-order wave loads are left out");
+    map_second_order(hd, root, c);
   } else {
     H("    model: strip" + src(hd.get("PotMod")));
   }

@@ -32,6 +32,10 @@ struct Context {
   std::filesystem::path case_dir;  ///< where the case lives: data paths are relative to it
   std::vector<std::string> refused, approximations, notes, files;
   Case out;
+  /// SeaState's WvHiCOffD [rad/s] (the difference-frequency cut-off of the second-order loads);
+  /// negative when the deck has no SeaState file or the key.
+  double diff_cutoff_rads = -1.0;
+  std::string diff_cutoff_where;  ///< its "FILE:LINE WvHiCOffD"
 
   /// A data file as the case names it (relative to case_dir, '/' separators).
   std::string rel(const std::filesystem::path& file) const;

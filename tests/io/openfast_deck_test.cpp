@@ -5,6 +5,7 @@
 // time, and bad decks (each an InputError naming file, line and key).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -148,7 +149,7 @@ TEST(OpenFastDeck, BallastOfTheFilledMembers) {
 TEST(OpenFastDeck, ApproximationsNeedTheirFlag) {
   const std::string e = import_error(kFst, {});
   for (const char* k : {"FlapDOF1", "EdgeDOF", "--allow rigid_blades", "DrTrDOF", "--allow rigid_drivetrain", "YawDOF", "UA_Mod",
-                        "ExctnMod", "--allow excitation_state_space", "DiffQTF"})
+                        "ExctnMod", "--allow excitation_state_space", "SumQTF"})
     EXPECT_NE(e.find(k), std::string::npos) << k << " in\n" << e;
   EXPECT_NE(e.find(kED + ":8 FlapDOF1"), std::string::npos) << e;
 }
@@ -159,6 +160,69 @@ TEST(OpenFastDeck, HydroStripForcesStripTheory) {
   const std::string y = io::import_deck(kFst.string(), kFst.parent_path().string(), o).yaml;
   EXPECT_NE(line_with(y, "model: strip").find(kHD + ":5 PotMod"), std::string::npos);
   EXPECT_EQ(y.find("wamit:"), std::string::npos);
+}
+
+// HydroDyn DiffQTF 12 (NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat:26) with the WAMIT file
+// marin_semi.12d beside the deck's PotFile: the full difference-frequency QTF, cut at SeaState's
+// WvHiCOffD 1.256637 rad/s (SeaState.dat:38); SumQTF 12 (:27) has no fowtsim model: an approximation.
+TEST(OpenFastDeck, DifferenceFrequencyQtfIsTheFullQtf) {
+  const std::string y = import_yaml();
+  const std::string l = line_with(y, "wave_drift:");
+  EXPECT_NE(l.find("qtf: ../5MW_Baseline/HydroData/marin_semi.12d"), std::string::npos) << l;
+  EXPECT_NE(l.find("method: full, max_difference: 1.256637}"), std::string::npos) << l;
+  EXPECT_NE(l.find(kHD + ":26 DiffQTF"), std::string::npos) << l;
+  EXPECT_NE(l.find("SeaState.dat:38 WvHiCOffD"), std::string::npos) << l;
+  EXPECT_NE(y.find("# approximated: first_order_waves: " + kHD + ":27 SumQTF = 12: the sum-frequency wave loads are left out"),
+            std::string::npos);
+}
+
+// NewmanApp 12 instead of DiffQTF: Newman's approximation on the same file's diagonal; the QTF file
+// absent: the second-order loads left out, an approximation (refused without --allow first_order_waves).
+TEST(OpenFastDeck, NewmanAndAbsentQtf) {
+  {
+    const fs::path fst = copy_deck("newman");
+    edit_line(fst.parent_path() / kHD, "   DiffQTF        -", "   0   DiffQTF   - x");
+    edit_line(fst.parent_path() / kHD, "   NewmanApp      -", "   12   NewmanApp   - x");
+    const std::string l = line_with(io::import_deck(fst.string(), fst.parent_path().string(), allow_all()).yaml, "wave_drift:");
+    EXPECT_NE(l.find("method: newman}"), std::string::npos) << l;
+    EXPECT_NE(l.find(kHD + ":25 NewmanApp"), std::string::npos) << l;
+    fs::remove_all(fst.parent_path().parent_path());
+  }
+  {
+    const fs::path fst = copy_deck("noqtf");
+    fs::remove(fst.parent_path().parent_path() / "5MW_Baseline" / "HydroData" / "marin_semi.12d");
+    const std::string y = io::import_deck(fst.string(), fst.parent_path().string(), allow_all()).yaml;
+    EXPECT_EQ(y.find("wave_drift:"), std::string::npos);
+    EXPECT_NE(y.find(kHD + ":26 DiffQTF = 12: needs"), std::string::npos);
+    io::DeckImportOptions o = allow_all();
+    o.allow.erase("first_order_waves");
+    const std::string e = import_error(fst, o);
+    EXPECT_NE(e.find("DiffQTF = 12"), std::string::npos) << e;
+    EXPECT_NE(e.find("--allow first_order_waves"), std::string::npos) << e;
+    fs::remove_all(fst.parent_path().parent_path());
+  }
+}
+
+// SeaState WaveMod 5 (SeaState_Wave1Elev.dat:16, derived from the r-test's SeaState.dat: WvKinFile
+// "../OC4Semi_WSt_WavesWN_Wave1Elev" at :33, WvLowCOff 0 and WvHiCOff 1.570796 rad/s at :23-24): the
+// record ROOT.Elev as an elevation_series sea with the cut-offs in Hz; a missing record is exit 2.
+TEST(OpenFastDeck, ElevationRecordWaveMod5) {
+  const fs::path fst = kDeckDir / "5MW_OC4Semi_WSt_WavesWN" / "5MW_OC4Semi_WSt_WavesWN_Wave1Elev.fst";
+  const io::DeckImport d = io::import_deck(fst.string(), fst.parent_path().string(), allow_all());
+  const std::string l = line_with(d.yaml, "type: elevation_series");
+  EXPECT_NE(l.find("file: ../OC4Semi_WSt_WavesWN_Wave1Elev.Elev, direction_deg: 0, cutoff_hz: [0, 0.249999947988977]}"), std::string::npos) << l;  // 1.570796 / 2 pi
+  EXPECT_NE(line_with(d.yaml, "  waves:").find("SeaState_Wave1Elev.dat:16 WaveMod 5; WvKinFile :33"), std::string::npos);
+  EXPECT_EQ(d.yaml.find("wave_repeat_period"), std::string::npos);  // the record's own length is its period
+  EXPECT_NE(std::find_if(d.files.begin(), d.files.end(), [](const std::string& f) { return f.find("Wave1Elev.Elev") != std::string::npos; }),
+            d.files.end());
+
+  const fs::path copy = copy_deck("wavemod5");
+  const fs::path fst2 = copy.parent_path() / "5MW_OC4Semi_WSt_WavesWN_Wave1Elev.fst";
+  fs::remove(copy.parent_path().parent_path() / "OC4Semi_WSt_WavesWN_Wave1Elev.Elev");
+  const std::string e = import_error(fst2, allow_all());
+  EXPECT_NE(e.find("SeaState_Wave1Elev.dat:33: WvKinFile: WaveMod 5 reads"), std::string::npos) << e;
+  EXPECT_NE(e.find("OC4Semi_WSt_WavesWN_Wave1Elev.Elev, which does not exist"), std::string::npos) << e;
+  fs::remove_all(copy.parent_path().parent_path());
 }
 
 struct BadDeck {
@@ -193,7 +257,18 @@ INSTANTIATE_TEST_SUITE_P(
         BadDeck{"map", "5MW_OC4Semi_WSt_WavesWN.fst", " CompMooring ", "   1   CompMooring     - x", {".fst:23 CompMooring = 1", "MAP++"}},
         BadDeck{"olaf", "NRELOffshrBsline5MW_OC3Hywind_AeroDyn.dat", " Wake_Mod ", "3   Wake_Mod   - x", {"AeroDyn.dat:6 Wake_Mod = 3", "OLAF"}},
         BadDeck{"wavemod", "SeaState.dat", "WaveMod        - Incident", "   9   WaveMod   - x", {"SeaState.dat:16: WaveMod: expected 0 to 7, got 9"}},
-        BadDeck{"wavemod5", "SeaState.dat", "WaveMod        - Incident", "   5   WaveMod   - x", {"SeaState.dat:16 WaveMod = 5", "WaveMod 5"}},
+        BadDeck{"wavemod4", "SeaState.dat", "WaveMod        - Incident", "   4   WaveMod   - x", {"SeaState.dat:16 WaveMod = 4", "are supported"}},
+        BadDeck{"wavemod6", "SeaState.dat", "WaveMod        - Incident", "   6   WaveMod   - x", {"SeaState.dat:16 WaveMod = 6"}},
+        BadDeck{"wavemod5_no_root", "SeaState.dat", "WaveMod        - Incident", "   5   WaveMod   - x", {"SeaState.dat:33: WvKinFile", "ROOT.Elev"}},
+        BadDeck{"spreading", "SeaState.dat", " WaveDirMod ", "   1   WaveDirMod   - x", {"SeaState.dat:26 WaveDirMod = 1", "spreading"}},
+        BadDeck{"current", "SeaState.dat", " CurrMod ", "   1   CurrMod   - x", {"SeaState.dat:48 CurrMod = 1", "currents"}},
+        BadDeck{"cutoffs", "SeaState.dat", " WvHiCOff ", "   0.1   WvHiCOff   - x", {"SeaState.dat:24: WvHiCOff: expected above WvLowCOff"}},
+        BadDeck{"wavehs_nan", "SeaState.dat", " WaveHs ", "   NaN   WaveHs   - x", {"SeaState.dat:20: WaveHs: expected a finite number, got 'NaN'"}},
+        BadDeck{"towerfile", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn_Tower.dat", "", "<delete>", {"ElastoDyn.dat:116", "TwrFile", "does not exist"}},
+        BadDeck{"diffqtf", "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", "   DiffQTF        -", "   9   DiffQTF   - x", {"HydroDyn.dat:26: DiffQTF: expected 0 or 10, 11 or 12, got 9"}},
+        BadDeck{"newmanapp", "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", "   NewmanApp      -", "   13   NewmanApp   - x", {"HydroDyn.dat:25: NewmanApp: expected 0 or 7 to 12, got 13"}},
+        BadDeck{"potmod", "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", " PotMod ", "   2   PotMod   - x", {"HydroDyn.dat:5 PotMod = 2", "FIT"}},
+        BadDeck{"exctnmod", "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", " ExctnMod ", "   3   ExctnMod   - x", {"HydroDyn.dat:6: ExctnMod: expected 0, 1 or 2, got 3"}},
         BadDeck{"joint", "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", "   23         9         42", "   23        99         42           3            3         1.0000      3          1       TRUE",
                 {"HydroDyn.dat:166: MJointID: member 23 names joint 99"}},
         BadDeck{"propset", "NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", "   23         9         42", "   23         9         42           7            3         1.0000      3          1       TRUE",

@@ -1,0 +1,120 @@
+// The OpenFAST r-test deck 5MW_OC4Semi_WSt_WavesWN run by fowtsim as a deck, in the baseline's own
+// waves, against the baseline OpenFAST wrote (5MW_OC4Semi_WSt_WavesWN.outb, OpenFAST/r-test dev @
+// cc0bb3b, data/openfast_r_test/README.md): `fowtsim run` of the derived deck
+// 5MW_OC4Semi_WSt_WavesWN_Wave1Elev.fst (SeaState WaveMod 5 on the baseline's Wave1Elev), then
+// `fowtsim compare BASELINE RUN` over the whole 60 s.
+//
+// The figures measured (README "The r-test deck against its OpenFAST baseline", where each
+// difference is explained) and the bands asserted: the bands hold the agreement as documented,
+// with a margin of about half the measured deviation again, so that a change that moves fowtsim
+// away from OpenFAST fails here. What fowtsim leaves out of this deck (rigid blades for ElastoDyn's
+// flap/edge DOFs, the state-space excitation fit for the absent marin_semi.3, no sum-frequency
+// loads; README) is why the bands on rotor and pitch channels are wider than the wave-driven ones.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <string>
+
+#include "support/cli.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using fowt::test::read_csv_table;
+
+const fs::path kDir = fs::path(FOWT_REFERENCE_DIR) / "openfast_r_test" / "5MW_OC4Semi_WSt_WavesWN";
+
+struct Compared {
+  fowt::test::CsvTable t;
+  std::size_t row(const std::string& ch) const {
+    for (std::size_t r = 0; r < t.rows.size(); ++r)
+      if (t.at(r, "channel") == ch) return r;
+    ADD_FAILURE() << "no row " << ch;
+    return 0;
+  }
+  double get(const std::string& ch, const std::string& col) const { return t.num(row(ch), col); }
+  double mean_dev(const std::string& ch) const { return get(ch, "mean_run") / get(ch, "mean_ref") - 1.0; }
+};
+
+const Compared& compared() {
+  static const Compared c = [] {
+    const fs::path out = fowt::test::fresh_temp_dir("fowt_rtest_baseline");
+    fs::create_directories(out);
+    const std::string fst = (kDir / "5MW_OC4Semi_WSt_WavesWN_Wave1Elev.fst").string();
+    const int rc = fowt::test::run_cli("run " + fst + " -o " + out.string() +
+                                       " --allow rigid_blades,rigid_drivetrain,fixed_yaw,quasi_steady_airfoils,excitation_state_space,first_order_waves",
+                                       "", (out / "run.log").string());
+    EXPECT_EQ(rc, 0) << fowt::test::slurp(out / "run.log");
+    const fs::path csv = out / "compare.csv";
+    EXPECT_EQ(fowt::test::run_cli("compare " + (kDir / "5MW_OC4Semi_WSt_WavesWN.outb").string() + " " +
+                                  (out / "5MW_OC4Semi_WSt_WavesWN_Wave1Elev.out").string() + " -o " + csv.string()),
+              0);
+    Compared r{read_csv_table(csv)};
+    fs::remove_all(out);
+    return r;
+  }();
+  return c;
+}
+
+}  // namespace
+
+// The sea: the record replays OpenFAST's Wave1Elev (measured r 0.99935, std ratio 0.99935; the rest
+// is the baseline's own mean, 5.4 mm, which a sea about the SWL drops, and the record's leakage above
+// WvHiCOff 0.25 Hz, cut as SeaState cuts it).
+TEST(RTestBaseline, WaveElevationIsTheBaselines) {
+  const Compared& c = compared();
+  EXPECT_GT(c.get("Wave1Elev", "correlation"), 0.999);
+  EXPECT_NEAR(c.get("Wave1Elev", "std_ratio"), 1.0, 0.005);
+  EXPECT_EQ(c.get("Wave1Elev", "n"), 4801);  // 60 s at DT_Out 0.0125 s
+}
+
+// Wave-driven motions: heave r 0.966 (std ratio 0.81), sway r 0.997, roll r 0.993.
+TEST(RTestBaseline, WaveDrivenMotionsFollowOpenFast) {
+  const Compared& c = compared();
+  EXPECT_GT(c.get("PtfmHeave", "correlation"), 0.95);
+  EXPECT_GT(c.get("PtfmHeave", "std_ratio"), 0.7);
+  EXPECT_LT(c.get("PtfmHeave", "std_ratio"), 1.1);
+  EXPECT_GT(c.get("PtfmSway", "correlation"), 0.99);
+  EXPECT_GT(c.get("PtfmRoll", "correlation"), 0.98);
+}
+
+// Means: surge 5.588 vs 5.640 m (-0.9 %, with the deck's full QTF; -3.6 % without it), pitch 1.841 vs
+// 1.785 deg (+3.1 %), fairlead tensions +0.07 / -0.25 / +0.06 %.
+TEST(RTestBaseline, MeanOffsetsAndMooringTensions) {
+  const Compared& c = compared();
+  EXPECT_LT(std::abs(c.mean_dev("PtfmSurge")), 0.02);
+  EXPECT_LT(std::abs(c.mean_dev("PtfmPitch")), 0.05);
+  for (const char* f : {"FAIRTEN1", "FAIRTEN2", "FAIRTEN3"}) EXPECT_LT(std::abs(c.mean_dev(f)), 0.01) << f;
+}
+
+// The rotor, rigid-bladed here (ElastoDyn flexes the blades): rotor speed 9.100 vs 8.947 rpm (+1.7 %),
+// generator power 1738 vs 1635 kW (+6.3 %), tower-base fore-aft moment 41.2 vs 39.2 MN m (+5.0 %).
+TEST(RTestBaseline, RotorMeansWithinTheRigidBladeDeviation) {
+  const Compared& c = compared();
+  EXPECT_LT(std::abs(c.mean_dev("RotSpeed")), 0.025);
+  EXPECT_LT(std::abs(c.mean_dev("GenPwr")), 0.09);
+  EXPECT_LT(std::abs(c.mean_dev("TwrBsMyt")), 0.075);
+}
+
+// `fowtsim compare` on bad input: exit 2 naming what is wrong.
+TEST(CompareCli, BadInputIsExitTwo) {
+  const fs::path d = fowt::test::fresh_temp_dir("fowt_compare_bad");
+  fs::create_directories(d);
+  const std::string base = (kDir / "5MW_OC4Semi_WSt_WavesWN.outb").string(), log = (d / "log").string();
+  int rc = fowt::test::run_cli("compare " + base + " " + (d / "none.out").string(), "", log);
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(fowt::test::slurp(log).find("none.out"), std::string::npos) << fowt::test::slurp(log);
+  rc = fowt::test::run_cli("compare " + base + " " + base + " -c PtfmHeave,NoSuchChannel", "", log);
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(fowt::test::slurp(log).find("NoSuchChannel"), std::string::npos) << fowt::test::slurp(log);
+  rc = fowt::test::run_cli("compare " + base + " " + base + " -c PtfmHeave --start 70", "", log);
+  EXPECT_EQ(WEXITSTATUS(rc), 2);  // no sample after 70 s in a 60 s record
+  rc = fowt::test::run_cli("compare " + base + " " + base + " -c PtfmHeave -o " + (d / "self.csv").string(), "", log);
+  EXPECT_EQ(WEXITSTATUS(rc), 0);
+  const auto t = read_csv_table(d / "self.csv");
+  EXPECT_DOUBLE_EQ(t.num(0, "correlation"), 1.0);  // a record against itself
+  EXPECT_DOUBLE_EQ(t.num(0, "rms_difference"), 0.0);
+  fs::remove_all(d);
+}
