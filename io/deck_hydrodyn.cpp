@@ -252,16 +252,21 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
     if (jt.col("JointOvrlp", false) >= 0 && jt.id(r, "JointOvrlp") != 0) c.refuse(hd.get("NJoints"), "JointOvrlp 1 (joint " + std::to_string(id) + ") is not supported");
     joints[id] = j;
   }
-  const Table ps = table(hd, "NPropSets", 0);
+  // v5.0 splits the property sets and coefficient tables into cylindrical and rectangular ones
+  // (NPropSetsCyl / NPropSetsRec, "SIMPLE CYLINDRICAL-MEMBER ...", NCoefMembersCyl); v3.5-v4 have one.
+  const bool v5 = hd.has("NPropSetsCyl");
+  if (v5 && hd.has("NPropSetsRec") && hd.integer("NPropSetsRec") != 0) c.refuse(hd.get("NPropSetsRec"), "rectangular members are not mapped yet");
+  const Table ps = table(hd, v5 ? "NPropSetsCyl" : "NPropSets", 0);
   std::map<long, std::pair<double, double>> props;
   for (std::size_t r = 0; r < ps.rows.size(); ++r) {
     const double d = ps.number(r, "PropD"), t = ps.number(r, "PropThck");
     if (!(d > 0)) hd.fail(ps.rows[r].first, "PropD", "expected > 0 m");
     props[ps.id(r, "PropSetID")] = {d, t};
   }
-  const auto simple = hd.section("SIMPLE HYDRODYNAMIC", 2);
-  if (simple.empty()) hd.fail(0, "SIMPLE HYDRODYNAMIC COEFFICIENTS", "no row of coefficients");
-  const Table mc = table(hd, "NCoefMembers", 0);
+  const auto simple = hd.section(v5 ? "SIMPLE CYLINDRICAL-MEMBER" : "SIMPLE HYDRODYNAMIC", 2);
+  if (simple.empty()) hd.fail(0, v5 ? "SIMPLE CYLINDRICAL-MEMBER HYDRODYNAMIC COEFFICIENTS" : "SIMPLE HYDRODYNAMIC COEFFICIENTS", "no row of coefficients");
+  const std::string coef_key = v5 ? "NCoefMembersCyl" : "NCoefMembers";
+  const Table mc = table(hd, coef_key, 0);
   std::map<long, std::size_t> mcrow;
   for (std::size_t r = 0; r < mc.rows.size(); ++r) mcrow[mc.id(r, "MemberID")] = r;
   if (hd.has("NMGDepths") && hd.integer("NMGDepths") != 0) c.refuse(hd.get("NMGDepths"), "marine growth is not supported");
@@ -286,7 +291,7 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
     if (j1 == j2) hd.fail(line, "MJointID2", "member " + std::to_string(id) + " starts and ends at joint " + std::to_string(j1));
     const long p1 = mt.id(r, "MPropSetID1"), p2 = mt.id(r, "MPropSetID2");
     for (long p : {p1, p2})
-      if (!props.count(p)) hd.fail(line, "MPropSetID", "member " + std::to_string(id) + " names property set " + std::to_string(p) + ", which NPropSets does not have");
+      if (!props.count(p)) hd.fail(line, "MPropSetID", "member " + std::to_string(id) + " names property set " + std::to_string(p) + ", which " + std::string(v5 ? "NPropSetsCyl" : "NPropSets") + " does not have");
     if (mt.col("MSecGeom", false) >= 0 && mt.id(r, "MSecGeom") != 1) c.refuse(hd.get("NMembers"), "member " + std::to_string(id) + ": rectangular members (MSecGeom 2) are not mapped yet");
     if (props[p1].first != props[p2].first) c.refuse(hd.get("NMembers"), "member " + std::to_string(id) + " is tapered (PropD differs at its ends): not supported");
     const long mod = mt.id(r, "MCoefMod");
@@ -298,15 +303,15 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
       openfast_text::parse_double(s[2], ca);
       openfast_text::parse_double(s[4], cp);
     } else if (mod == 3) {
-      if (!mcrow.count(id)) hd.fail(line, "MCoefMod", "member " + std::to_string(id) + " uses member-based coefficients, but NCoefMembers has no row for it");
+      if (!mcrow.count(id)) hd.fail(line, "MCoefMod", "member " + std::to_string(id) + " uses member-based coefficients, but " + coef_key + " has no row for it");
       const std::size_t k = mcrow[id];
       cd = mc.number(k, "MemberCd1");
       ca = mc.number(k, "MemberCa1");
       cp = mc.number(k, "MemberCp1");
       if (cd != mc.number(k, "MemberCd2") || ca != mc.number(k, "MemberCa2") || cp != mc.number(k, "MemberCp2"))
-        c.refuse(hd.get("NCoefMembers"), "member " + std::to_string(id) + ": coefficients that differ at its two ends are not supported");
+        c.refuse(hd.get(coef_key), "member " + std::to_string(id) + ": coefficients that differ at its two ends are not supported");
       for (const char* axk : {"MemberAxCd1", "MemberAxCd2", "MemberAxCa1", "MemberAxCa2"})
-        if (mc.col(axk, false) >= 0 && mc.number(k, axk) != 0.0) c.refuse(hd.get("NCoefMembers"), "member " + std::to_string(id) + ": member-end axial coefficients are not mapped yet");
+        if (mc.col(axk, false) >= 0 && mc.number(k, axk) != 0.0) c.refuse(hd.get(coef_key), "member " + std::to_string(id) + ": member-end axial coefficients are not mapped yet");
     } else if (mod == 2) {
       c.refuse(hd.get("NMembers"), "member " + std::to_string(id) + ": depth-based coefficients (MCoefMod 2) are not mapped yet");
     } else {

@@ -285,3 +285,34 @@ INSTANTIATE_TEST_SUITE_P(
         BadDeck{"tower", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat", " TowerHt ", "       5   TowerHt     - x", {"ElastoDyn.dat:64: TowerHt: expected above TowerBsHt"}},
         BadDeck{"windtype", "../5MW_Baseline/NRELOffshrBsline5MW_InflowWind_Steady8mps.dat", " WindType ", "          2   WindType       - x", {"InflowWind_Steady8mps.dat:5 WindType = 2"}}),
     [](const ::testing::TestParamInfo<BadDeck>& i) { return std::string(i.param.name); });
+
+// The same OC4 model in OpenFAST v5.0.0's layout (data/oc4semi_deck: HydroDyn's NPropSetsCyl,
+// SIMPLE CYLINDRICAL-MEMBER, NCoefMembersCyl, MSecGeom; ElastoDyn's PitchDOF, ...) imports to the
+// case the v4 r-test deck gives: every value equal, the comments (file:line) and paths aside.
+TEST(OpenFastDeck, VersionFiveLayoutGivesTheSameCase) {
+  const fs::path v5 = fs::path(FOWT_REFERENCE_DIR) / "oc4semi_deck" / "5MW_OC4Semi_WSt_WavesWN" / "5MW_OC4Semi_WSt_WavesWN.fst";
+  auto values = [](const std::string& yaml) {
+    std::istringstream is(yaml);
+    std::string out;
+    for (std::string l; std::getline(is, l);) {
+      if (l.rfind("#", 0) == 0 || l.rfind("title:", 0) == 0) continue;
+      const std::size_t c = l.find("  # ");
+      if (c != std::string::npos) l.resize(c);
+      // a data file's path: its name only (the two decks lie in different folders)
+      for (const char* k : {"wamit: ", "table: ", "blade_file: ", "blade: ", "    - ", "qtf: "}) {
+        const std::size_t p = l.find(k);
+        if (p == std::string::npos) continue;
+        const std::size_t s = l.rfind('/');
+        if (s != std::string::npos && s > p) l = l.substr(0, p + std::string(k).size()) + l.substr(s + 1);
+      }
+      out += l + "\n";
+    }
+    return out;
+  };
+  io::DeckImportOptions o = allow_all();
+  o.hydro_strip = true;
+  const std::string a = values(io::import_deck(kFst.string(), kFst.parent_path().string(), o).yaml);
+  const std::string b = values(io::import_deck(v5.string(), v5.parent_path().string(), o).yaml);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(b.find("Base column cap 3"), std::string::npos);  // the members were read
+}
