@@ -121,7 +121,7 @@ DeckImport import_deck(const std::string& fst_path, const std::string& case_dir,
   const long comp_seast = fst.has("CompSeaSt") ? switch_value("CompSeaSt", {0, 1}, "only none (0) or SeaState (1)") : 0;
   const long comp_hydro = switch_value("CompHydro", {0, 1}, "only none (0) or HydroDyn (1)");
   switch_value("CompSub", {0}, "SubDyn / an external platform is not supported (CompSub must be 0)");
-  const long comp_moor = switch_value("CompMooring", {0, 3}, "only none (0) or MoorDyn (3) for now (MAP++ decks: later)");
+  const long comp_moor = switch_value("CompMooring", {0, 1, 3}, "only none (0), MAP++ (1) or MoorDyn (3)");
   switch_value("CompIce", {0}, "ice loads are not supported");
   if (fst.has("MHK")) switch_value("MHK", {0}, "MHK turbines are not supported");
   if (fst.has("Linearize") && fst.flag("Linearize"))
@@ -147,6 +147,7 @@ DeckImport import_deck(const std::string& fst_path, const std::string& case_dir,
   if (comp_seast == 1) deck::map_seastate(c.open(fst, "SeaStFile", "SeaState file"), c);
   if (comp_hydro == 1) deck::map_hydrodyn(fst, c.open(fst, "HydroFile", "HydroDyn file"), c);
   if (comp_moor == 3) deck::map_moordyn(fst, c.open(fst, "MooringFile", "MoorDyn file"), c);
+  if (comp_moor == 1) deck::map_map(fst, c.open(fst, "MooringFile", "MAP++ file"), c);
   if (comp_aero == 2 && comp_servo == 0) c.out.add("rotor", "  controller: {type: parked, pitch_deg: 0}  # CompServo 0: fixed demands");
   c.throw_if_refused();
 

@@ -60,6 +60,7 @@ void map_servodyn(const DeckFile& sd, const DeckFile& ed, Context& c);
 void map_seastate(const DeckFile& ss, Context& c);
 void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c);
 void map_moordyn(const DeckFile& fst, const DeckFile& md, Context& c);
+void map_map(const DeckFile& fst, const DeckFile& mp, Context& c);
 
 /// fowtsim's channel name for an OpenFAST one (any case), or "" if fowtsim does not compute it.
 std::string fowtsim_channel(const std::string& openfast_name);

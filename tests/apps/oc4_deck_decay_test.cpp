@@ -14,7 +14,9 @@
 // equilibrium search does not converge yet, issue #25). What is left differs in how the deck states
 // it: ElastoDyn's tower, RNA and rotor as the import maps them against turbines/nrel5mw/, and the
 // deck's 25 members (base columns and their 0.06 m caps apart) against the case's 22.
-// Measured: periods equal to 0.01 %, damping ratios to 0.3 %.
+// The deck's MAP++ variant (data/oc4semi_deck/.../5MW_OC4Semi_WSt_WavesWN_MAP.fst) against the case with
+// its own lines (cases/oc4/oc4_mooring.yaml, transcribed from that MAP++ file), from the static
+// equilibrium. Measured: periods equal to 0.01 %, damping ratios to 0.3 %.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -80,10 +82,12 @@ Decay decay(const fs::path& out, const std::string& ch) {
 }
 
 struct Dof {
-  const char* name;     // cases/oc4_5mw/free_decay_<name>.yaml
+  const char* name;     // the test's name
+  const char* dof;      // cases/oc4_5mw/free_decay_<dof>.yaml
   const char* initial;  // simulation.initial
   double t_end;
   const char* channel;
+  bool map = false;     // the deck's MAP++ variant (..._MAP.fst): the case keeps its own MAP-derived lines
 };
 
 class Oc4DeckDecay : public ::testing::TestWithParam<Dof> {};
@@ -94,7 +98,8 @@ TEST_P(Oc4DeckDecay, DeckMatchesTheHandWrittenCase) {
   o.hydro_strip = true;
   for (const char* a : {"rigid_blades", "rigid_drivetrain", "fixed_yaw", "quasi_steady_airfoils", "excitation_state_space", "first_order_waves"})
     o.allow.insert(a);
-  const YAML::Node imported = YAML::Load(fowt::io::import_deck(kDeck.string(), kDeck.parent_path().string(), o).yaml);
+  const fs::path fst = p.map ? kDeck.parent_path() / "5MW_OC4Semi_WSt_WavesWN_MAP.fst" : kDeck;
+  const YAML::Node imported = YAML::Load(fowt::io::import_deck(fst.string(), fst.parent_path().string(), o).yaml);
   const std::string masses = flow(imported["platform"]["masses"]), mooring = flow(imported["mooring"]);
   const fs::path dir = fowt::test::fresh_temp_dir(std::string("fowt_oc4deck_") + p.name);
   fs::create_directories(dir);
@@ -109,7 +114,7 @@ TEST_P(Oc4DeckDecay, DeckMatchesTheHandWrittenCase) {
     ca += " --set platform.hull.members." + std::to_string(i) + ".ca=" + (i >= 4 && i <= 9 ? "0.355" : "1.0");
   for (int i = 7; i <= 9; ++i) ca += " --set platform.hull.members." + std::to_string(i) + ".axial_a.ca=1.273";
   const std::string deck_log = (dir / "deck.log").string();
-  ASSERT_EQ(fowt::test::run_cli("run " + kDeck.string() + " --hydro strip --allow " + kAllow + ca + " --set 'environment.waves=[]'" +
+  ASSERT_EQ(fowt::test::run_cli("run " + fst.string() + " --hydro strip --allow " + kAllow + ca + " --set 'environment.waves=[]'" +
                                     " --set wind.speed_mps=0 --set 'rotor.controller={type: parked, pitch_deg: 90}'" +
                                     " --set simulation.dt=0.05 --set 'simulation.integrator={type: hht, alpha: -0.05}'" + common + " -o " +
                                     (dir / "deck").string(),
@@ -118,14 +123,15 @@ TEST_P(Oc4DeckDecay, DeckMatchesTheHandWrittenCase) {
       << fowt::test::slurp(deck_log);
   // The hand-written case, with the deck's platform masses and mooring lines.
   const std::string hand_log = (dir / "hand.log").string();
-  ASSERT_EQ(fowt::test::run_cli("run " + (kCases / (std::string("free_decay_") + p.name + ".yaml")).string() + common + " --set " +
-                                    arg("platform.masses=" + masses) + " --set " + arg("mooring=" + mooring) + " -o " + (dir / "hand").string(),
+  ASSERT_EQ(fowt::test::run_cli("run " + (kCases / (std::string("free_decay_") + p.dof + ".yaml")).string() + common + " --set " +
+                                    arg("platform.masses=" + masses) + (p.map ? std::string() : " --set " + arg("mooring=" + mooring)) + " -o " +
+                                    (dir / "hand").string(),
                                 "", hand_log),
             0)
       << fowt::test::slurp(hand_log);
 
-  const Decay deck = decay(dir / "deck" / "5MW_OC4Semi_WSt_WavesWN.out", p.channel);
-  const Decay hand = decay(dir / "hand" / (std::string("free_decay_") + p.name + ".out"), p.channel);
+  const Decay deck = decay(dir / "deck" / (fst.stem().string() + ".out"), p.channel);
+  const Decay hand = decay(dir / "hand" / (std::string("free_decay_") + p.dof + ".out"), p.channel);
   std::printf("%s: period deck %.3f s, case %.3f s; damping ratio deck %.4f, case %.4f\n", p.name, deck.period_s, hand.period_s,
               deck.zeta, hand.zeta);
   EXPECT_NEAR(deck.period_s / hand.period_s, 1.0, 0.01) << p.name;  // issue #23: within 1 % in period
@@ -134,8 +140,11 @@ TEST_P(Oc4DeckDecay, DeckMatchesTheHandWrittenCase) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Decays, Oc4DeckDecay,
-                         ::testing::Values(Dof{"heave", "heave: 3.0", 100, "PtfmHeave"}, Dof{"pitch", "pitch_deg: 5.0", 150, "PtfmPitch"},
-                                           Dof{"surge", "surge: 10.0", 400, "PtfmSurge"}, Dof{"yaw", "yaw_deg: 5.0", 250, "PtfmYaw"}),
+                         ::testing::Values(Dof{"heave", "heave", "heave: 3.0", 100, "PtfmHeave"}, Dof{"pitch", "pitch", "pitch_deg: 5.0", 150, "PtfmPitch"},
+                                           Dof{"surge", "surge", "surge: 10.0", 400, "PtfmSurge"}, Dof{"yaw", "yaw", "yaw_deg: 5.0", 250, "PtfmYaw"},
+                                           // MAP++: the case's own quasi-static lines, from the static equilibrium as the case has it
+                                           Dof{"heave_map", "heave", "equilibrium: true, heave: 3.0", 100, "PtfmHeave", true},
+                                           Dof{"surge_map", "surge", "equilibrium: true, surge: 10.0", 400, "PtfmSurge", true}),
                          [](const ::testing::TestParamInfo<Dof>& i) { return std::string(i.param.name); });
 
 }  // namespace

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "core/error.hpp"
 #include "io/case_file.hpp"
 #include "io/openfast_deck.hpp"
@@ -254,7 +256,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadDeck{"nan", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat", " PtfmMass ", "   NaN   PtfmMass    - Platform mass (kg)", {"ElastoDyn.dat:80: PtfmMass: expected a finite number, got 'NaN'"}},
         BadDeck{"beamdyn", "5MW_OC4Semi_WSt_WavesWN.fst", " CompElast ", "   2   CompElast       - x", {".fst:16 CompElast = 2", "BeamDyn"}},
         BadDeck{"subdyn", "5MW_OC4Semi_WSt_WavesWN.fst", " CompSub ", "   1   CompSub         - x", {".fst:22 CompSub = 1", "SubDyn"}},
-        BadDeck{"map", "5MW_OC4Semi_WSt_WavesWN.fst", " CompMooring ", "   1   CompMooring     - x", {".fst:23 CompMooring = 1", "MAP++"}},
+        BadDeck{"feamooring", "5MW_OC4Semi_WSt_WavesWN.fst", " CompMooring ", "   2   CompMooring     - x", {".fst:23 CompMooring = 2", "MAP++ (1) or MoorDyn (3)"}},
         BadDeck{"olaf", "NRELOffshrBsline5MW_OC3Hywind_AeroDyn.dat", " Wake_Mod ", "3   Wake_Mod   - x", {"AeroDyn.dat:6 Wake_Mod = 3", "OLAF"}},
         BadDeck{"wavemod", "SeaState.dat", "WaveMod        - Incident", "   9   WaveMod   - x", {"SeaState.dat:16: WaveMod: expected 0 to 7, got 9"}},
         BadDeck{"wavemod4", "SeaState.dat", "WaveMod        - Incident", "   4   WaveMod   - x", {"SeaState.dat:16 WaveMod = 4", "are supported"}},
@@ -316,3 +318,68 @@ TEST(OpenFastDeck, VersionFiveLayoutGivesTheSameCase) {
   EXPECT_EQ(a, b);
   EXPECT_NE(b.find("Base column cap 3"), std::string::npos);  // the members were read
 }
+
+// MAP++ (data/oc4semi_deck/.../NRELOffshrBsline5MW_OC4DeepCwindSemi_MAP.dat, the deck's
+// 5MW_OC4Semi_WSt_WavesWN_MAP.fst): the line dictionary (:4 Diam 0.0766, MassDenInAir 113.35, EA
+// 7.536E8, CB 1.0), line 1 from node 1 (fix, 418.8, 725.383, depth) to node 2 (Vessel, 20.434,
+// 35.393, -14), length 835.35 (:13), and `repeat 240 120` (:17): three lines, the copies turned
+// about z, whose anchors are cases/oc4/oc4_mooring.yaml's (418.8, -725.383) and (-837.6, 0) to the
+// rounding of the source's coordinates (2e-4 m).
+namespace {
+const fs::path kMapDeck = fs::path(FOWT_REFERENCE_DIR) / "oc4semi_deck" / "5MW_OC4Semi_WSt_WavesWN" / "5MW_OC4Semi_WSt_WavesWN_MAP.fst";
+const std::string kMap = "NRELOffshrBsline5MW_OC4DeepCwindSemi_MAP.dat";
+
+fs::path copy_map_deck(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("fowt_mapdeck_" + tag + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  fs::copy(kMapDeck.parent_path().parent_path(), d, fs::copy_options::recursive);
+  for (auto& e : fs::recursive_directory_iterator(d)) fs::permissions(e.path(), fs::perms::owner_write, fs::perm_options::add);
+  return d / "5MW_OC4Semi_WSt_WavesWN" / kMapDeck.filename();
+}
+}  // namespace
+
+TEST(OpenFastDeck, MapLinesAndRepeat) {
+  const std::string y = io::import_deck(kMapDeck.string(), kMapDeck.parent_path().string(), allow_all()).yaml;
+  EXPECT_NE(line_with(y, "model: quasi_static").find(kMap), std::string::npos);
+  EXPECT_NE(line_with(y, "name: Material, diameter: 0.0766, mass_per_length: 113.35, ea: 753600000}").find(kMap + ":4 line type Material"), std::string::npos);
+  EXPECT_NE(line_with(y, "seabed_friction: 1").find(kMap + ":4 CB"), std::string::npos);
+  const YAML::Node m = YAML::Load(y)["mooring"]["lines"];
+  ASSERT_EQ(m.size(), 3u);
+  const double expect[3][2] = {{418.8, 725.383}, {418.8, -725.383}, {-837.6, 0.0}};  // line1, repeat 240, repeat 120
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(m[i]["anchor"][0].as<double>(), expect[i][0], 2e-4) << i;
+    EXPECT_NEAR(m[i]["anchor"][1].as<double>(), expect[i][1], 2e-4) << i;
+    EXPECT_DOUBLE_EQ(m[i]["anchor"][2].as<double>(), -200.0);  // "depth": the .fst's WtrDpth
+    EXPECT_DOUBLE_EQ(m[i]["fairlead"][2].as<double>(), -14.0);
+    EXPECT_DOUBLE_EQ(m[i]["length"].as<double>(), 835.35);
+  }
+  EXPECT_NE(line_with(y, "name: line3").find("turned 120 deg by repeat :17"), std::string::npos);
+}
+
+struct BadMap {
+  const char* name;
+  const char* find;
+  const char* repl;
+  std::vector<std::string> expect;
+};
+class OpenFastBadMap : public ::testing::TestWithParam<BadMap> {};
+TEST_P(OpenFastBadMap, NamesFileLineKey) {
+  const BadMap& b = GetParam();
+  const fs::path fst = copy_map_deck(b.name);
+  edit_line(fst.parent_path() / kMap, b.find, b.repl);
+  const std::string e = import_error(fst, allow_all());
+  for (const std::string& x : b.expect) EXPECT_NE(e.find(x), std::string::npos) << "'" << x << "' not in:\n" << e;
+  fs::remove_all(fst.parent_path().parent_path());
+}
+INSTANTIATE_TEST_SUITE_P(
+    Decks, OpenFastBadMap,
+    ::testing::Values(BadMap{"option", "repeat 240 120", "solve_faster 1", {kMap + ":17: SOLVER OPTIONS: unknown MAP++ option 'solve_faster'"}},
+                      BadMap{"node", "1       Material", "1       Material   835.35        7         2        tension_fair", {kMap + ":13: NodeAnch: no node '7'"}},
+                      BadMap{"linetype", "1       Material", "1       Chain   835.35        1         2        tension_fair", {kMap + ":13: LineType: no line type 'Chain'"}},
+                      BadMap{"connect", "2    Vessel", "2    connect   20.434   35.393    -14.0   0     0     #     #     #", {kMap + ":13 line = 1", "connect"}},
+                      BadMap{"clump", "2    Vessel", "2    Vessel   20.434   35.393    -14.0   5000     0     #     #     #", {kMap + ":9 M/B = 5000", "clump"}},
+                      BadMap{"ea", "Material     0.0766", "Material     0.0766    113.35      -7.536E8      1.0    0        0    0    0", {kMap + ":4: EA: expected > 0 N"}},
+                      BadMap{"nodetype", "1    fix", "1    fixed     418.8    725.383    depth   0     0     #     #     #", {kMap + ":8: Type: expected fix, vessel or connect, got 'fixed'"}},
+                      BadMap{"lm", "repeat 240 120", "lm_model", {kMap + ":17 lm_model", "lumped-mass"}}),
+    [](const ::testing::TestParamInfo<BadMap>& i) { return std::string(i.param.name); });
