@@ -2,6 +2,7 @@
 // WAMIT files), the ballast of filled members as rigid masses, platform.additional
 // (docs/openfast_import.md, "HydroDyn"). Tables are read by their header's column names, so that
 // the columns the versions added (MHstLMod, MSecGeom, MemberCb...) do not shift the others.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -293,7 +294,6 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
     for (long p : {p1, p2})
       if (!props.count(p)) hd.fail(line, "MPropSetID", "member " + std::to_string(id) + " names property set " + std::to_string(p) + ", which " + std::string(v5 ? "NPropSetsCyl" : "NPropSets") + " does not have");
     if (mt.col("MSecGeom", false) >= 0 && mt.id(r, "MSecGeom") != 1) c.refuse(hd.get("NMembers"), "member " + std::to_string(id) + ": rectangular members (MSecGeom 2) are not mapped yet");
-    if (props[p1].first != props[p2].first) c.refuse(hd.get("NMembers"), "member " + std::to_string(id) + " is tapered (PropD differs at its ends): not supported");
     const long mod = mt.id(r, "MCoefMod");
     double cd = 0, ca = 0, cp = 0;
     if (mod == 1) {
@@ -325,26 +325,43 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
     names.insert(name);
     const Joint& a = joints[j1];
     const Joint& b = joints[j2];
-    std::string m = "      - {name: " + quote(name) + ", end_a: [" + num(a.x) + ", " + num(a.y) + ", " + num(a.z) + "], end_b: [" + num(b.x) + ", " +
-                    num(b.y) + ", " + num(b.z) + "], diameter: " + num(props[p1].first) + ", cd: " + num(cd);
+    const double div = mt.number(r, "MDivSize");
+    if (!(div > 0)) hd.fail(line, "MDivSize", "expected > 0 m");
+    // A tapered member (PropD differs at its ends) becomes pieces of at most MDivSize, HydroDyn's own
+    // element length, each at its mid-length diameter of the linear taper.
+    const double d1 = props[p1].first, d2 = props[p2].first;
+    const double len = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
+    const int pieces = d1 == d2 ? 1 : std::max(1, static_cast<int>(std::ceil(len / div - 1e-9)));
+    if (pieces > 1)
+      c.notes.push_back(hd.name() + ":" + std::to_string(line) + " member " + std::to_string(id) + " is tapered (" + num(d1) + " to " + num(d2) +
+                        " m): " + std::to_string(pieces) + " pieces of MDivSize " + num(div) + " m at their mid-length diameters");
     const bool drag_only = pf && proppot;
-    if (!drag_only) m += ", ca: " + num(ca) + ", cp: " + num(cp);
-    if (pf && !proppot) m += ", potential_flow: false";
-    // Joint end effects: HydroDyn's axial drag is 1/4 rho AxCd A |w| w (Morison.f90), fowtsim's 1/2 rho cd A |w| w.
-    for (int e = 0; e < 2; ++e) {
-      const Joint& j = e == 0 ? a : b;
-      const std::size_t k = axrow[j.ax];
-      const double axcd = ax.number(k, "AxCd"), axca = ax.number(k, "AxCa");
-      if (axcd == 0.0 && axca == 0.0) continue;
-      if (joint_uses[e == 0 ? j1 : j2] > 1)
-        c.refuse(hd.get("NJoints"), "joint " + std::to_string(e == 0 ? j1 : j2) + " (line " + std::to_string(j.line) +
-                                        ") has axial coefficients and joins several members: not mapped yet");
-      m += std::string(", axial_") + (e == 0 ? "a" : "b") + ": {cd: " + numc(axcd / 2.0) + (drag_only ? "" : ", ca: " + num(axca)) + "}";
+    for (int q = 0; q < pieces; ++q) {
+      const double s0 = static_cast<double>(q) / pieces, s1 = static_cast<double>(q + 1) / pieces, sm = (s0 + s1) / 2.0;
+      auto at = [&](double t, double u, double v) { return num(u + t * (v - u)); };
+      const std::string piece = pieces > 1 ? " piece " + std::to_string(q + 1) : "";
+      std::string m = "      - {name: " + quote(name + piece) + ", end_a: [" + at(s0, a.x, b.x) + ", " + at(s0, a.y, b.y) + ", " + at(s0, a.z, b.z) +
+                      "], end_b: [" + at(s1, a.x, b.x) + ", " + at(s1, a.y, b.y) + ", " + at(s1, a.z, b.z) + "], diameter: " +
+                      (pieces > 1 ? numc(d1 + sm * (d2 - d1)) : num(d1)) + ", cd: " + num(cd);
+      if (!drag_only) m += ", ca: " + num(ca) + ", cp: " + num(cp);
+      if (pf && !proppot) m += ", potential_flow: false";
+      // Joint end effects: HydroDyn's axial drag is 1/4 rho AxCd A |w| w (Morison.f90), fowtsim's 1/2 rho cd A |w| w.
+      for (int e = 0; e < 2; ++e) {
+        if ((e == 0 && q != 0) || (e == 1 && q != pieces - 1)) continue;  // the member's own ends only
+        const Joint& j = e == 0 ? a : b;
+        const std::size_t k = axrow[j.ax];
+        const double axcd = ax.number(k, "AxCd"), axca = ax.number(k, "AxCa");
+        if (axcd == 0.0 && axca == 0.0) continue;
+        if (joint_uses[e == 0 ? j1 : j2] > 1)
+          c.refuse(hd.get("NJoints"), "joint " + std::to_string(e == 0 ? j1 : j2) + " (line " + std::to_string(j.line) +
+                                          ") has axial coefficients and joins several members: not mapped yet");
+        m += std::string(", axial_") + (e == 0 ? "a" : "b") + ": {cd: " + numc(axcd / 2.0) + (drag_only ? "" : ", ca: " + num(axca)) + "}";
+      }
+      m += ", strip_length: " + num(div) + "}";
+      H(m + src(hd, line, "member " + std::to_string(id) + piece + " (joints :" + std::to_string(a.line) + ", :" + std::to_string(b.line) +
+                              "; coefficients MCoefMod " + std::to_string(mod) + (mod == 3 ? " :" + std::to_string(mc.rows[mcrow[id]].first) : "") +
+                              "; axial cd = AxCd / 2" + (pieces > 1 ? "; tapered: mid-length diameter" : "") + ")"));
     }
-    m += ", strip_length: " + num(mt.number(r, "MDivSize")) + "}";
-    H(m + src(hd, line, "member " + std::to_string(id) + " (joints :" + std::to_string(a.line) + ", :" + std::to_string(b.line) +
-                            "; coefficients MCoefMod " + std::to_string(mod) + (mod == 3 ? " :" + std::to_string(mc.rows[mcrow[id]].first) : "") +
-                            "; axial cd = AxCd / 2)"));
   }
 
   // Filled members: their water as rigid masses (a cylinder of the inner diameter from the lower

@@ -1,5 +1,6 @@
 // SeaState -> environment.waves (still water, regular, JONSWAP, white noise, an elevation record),
 // the repeat period and the seed; WvHiCOffD for the second-order loads (docs/openfast_import.md, "SeaState").
+#include <algorithm>
 #include <cmath>
 
 #include "io/deck_mapping.hpp"
@@ -18,8 +19,12 @@ void map_seastate(const DeckFile& ss, Context& c) {
   if (ss.has("CurrMod") && ss.integer("CurrMod") != 0) c.refuse(ss.get("CurrMod"), "currents are not mapped yet");
   if (ss.has("MCFD") && ss.number("MCFD") != 0.0) c.refuse(ss.get("MCFD"), "MacCamy-Fuchs members are not mapped yet");
   if (ss.has("ConstWaveMod") && ss.integer("ConstWaveMod") != 0) c.refuse(ss.get("ConstWaveMod"), "constrained waves are not supported");
-  for (const char* k : {"WvDiffQTF", "WvSumQTF", "WaveNDAmp"})
+  for (const char* k : {"WvDiffQTF", "WvSumQTF"})
     if (ss.has(k) && ss.flag(k)) c.refuse(ss.get(k), "not supported (must be False)");
+  if (mod >= 2 && mod <= 4 && ss.has("WaveNDAmp") && ss.flag("WaveNDAmp"))
+    c.approximate("spectral_amplitudes", ss.get("WaveNDAmp"),
+                  "SeaState draws each component's amplitude from a Rayleigh distribution; fowtsim's components have the spectrum's amplitudes "
+                  "(the same spectrum, random phases only)");
   if (ss.has("WvHiCOffD")) {
     c.diff_cutoff_rads = ss.number("WvHiCOffD");
     c.diff_cutoff_where = ss.get("WvHiCOffD").where();
@@ -50,7 +55,15 @@ void map_seastate(const DeckFile& ss, Context& c) {
     c.notes.push_back(ss.get("WaveMod").where() + " = 5: the record's own length is its period (SeaState pads or cuts it to WaveTMax), "
                       "its Nyquist term is kept (docs/case_format.md, \"Waves from a measured elevation\")");
   } else {
-    map_spectral_sea(ss, mod, lo, hi, dir, c);
+    // SeaState's frequencies stop at the Nyquist frequency of its WaveDT (pi / WaveDT): a WvHiCOff
+    // above it (the OC3 deck's 500 rad/s) cuts nothing more.
+    double top = hi;
+    if (mod >= 2 && ss.has("WaveDT")) {
+      const double wdt = ss.number("WaveDT");
+      if (!(wdt > 0)) ss.fail(ss.get("WaveDT").line, "WaveDT", "expected > 0 s");
+      top = std::min(hi, 3.14159265358979323846 / wdt);
+    }
+    map_spectral_sea(ss, mod, lo, top, dir, c);
   }
   for (const std::string& n : ss.out_list("OutList")) c.out.add("channels", n + "|" + ss.name());
   for (const std::string& l : ss.lines())

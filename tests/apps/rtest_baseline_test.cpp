@@ -118,3 +118,36 @@ TEST(CompareCli, BadInputIsExitTwo) {
   EXPECT_DOUBLE_EQ(t.num(0, "rms_difference"), 0.0);
   fs::remove_all(d);
 }
+
+// The OC3 Hywind spar deck 5MW_OC3Spar_DLL_WTurb_WavesIrr (OpenFAST r-test dev @ cc0bb3b; WAMIT
+// Spar.1/.3/.hst, MAP++ lines, the tapered spar, turbulent 12 m/s wind from TurbSim's
+// 90m_12mps_twr) in the baseline's own waves (the derived ..._Wave1Elev.fst: SeaState WaveMod 5 on
+// the baseline's Wave1Elev, cut at 4.96 rad/s, the top of Spar.3's table) against its baseline.
+// The .bts of the r-test is not in the copy: the field is fowtsim's, generated from the same
+// TurbSim input (--allow generated_wind): the same statistics, another realisation, so the wind
+// channels do not follow OpenFAST's (Wind1VelX r 0.15; its 60 s mean 11.92 vs 12.94 m/s). What the
+// waves and the mean thrust drive does. Measured: Wave1Elev r 0.99935; PtfmSurge r 0.9965 (the
+// start-up drift from 0 to 30 m), mean 16.05 vs 16.56 m (-3.1 %); PtfmPitch r 0.841, mean 4.31 vs
+// 4.17 deg (+3.4 %); PtfmHeave r 0.883; TwrBsMyt r 0.895, mean +3.9 %.
+TEST(RTestBaseline, Oc3SparInItsWavesWithAGeneratedWind) {
+  const fs::path dir = fs::path(FOWT_REFERENCE_DIR) / "openfast_r_test" / "5MW_OC3Spar_DLL_WTurb_WavesIrr";
+  const fs::path out = fowt::test::fresh_temp_dir("fowt_rtest_oc3");
+  fs::create_directories(out);
+  const int rc = fowt::test::run_cli("run " + (dir / "5MW_OC3Spar_DLL_WTurb_WavesIrr_Wave1Elev.fst").string() + " -o " + out.string() +
+                                         " --allow rigid_blades,rigid_drivetrain,fixed_yaw,quasi_steady_airfoils,first_order_waves,generated_wind",
+                                     "", (out / "run.log").string());
+  ASSERT_EQ(rc, 0) << fowt::test::slurp(out / "run.log");
+  ASSERT_EQ(fowt::test::run_cli("compare " + (dir / "5MW_OC3Spar_DLL_WTurb_WavesIrr.outb").string() + " " +
+                                (out / "5MW_OC3Spar_DLL_WTurb_WavesIrr_Wave1Elev.out").string() + " -o " + (out / "compare.csv").string()),
+            0);
+  const Compared c{read_csv_table(out / "compare.csv")};
+  EXPECT_GT(c.get("Wave1Elev", "correlation"), 0.999);
+  EXPECT_GT(c.get("PtfmSurge", "correlation"), 0.99);
+  EXPECT_LT(std::abs(c.mean_dev("PtfmSurge")), 0.05);
+  EXPECT_GT(c.get("PtfmPitch", "correlation"), 0.75);
+  EXPECT_LT(std::abs(c.mean_dev("PtfmPitch")), 0.06);
+  EXPECT_GT(c.get("PtfmHeave", "correlation"), 0.8);
+  EXPECT_GT(c.get("TwrBsMyt", "correlation"), 0.8);
+  EXPECT_LT(std::abs(c.mean_dev("TwrBsMyt")), 0.06);
+  fs::remove_all(out);
+}

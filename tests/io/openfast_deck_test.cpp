@@ -48,7 +48,10 @@ fs::path copy_deck(const std::string& tag) {
   const fs::path d = fs::temp_directory_path() / ("fowt_deck_" + tag + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
-  fs::copy(kDeckDir, d, fs::copy_options::recursive);
+  // The OC4 deck, the shared files and the elevation records (not the other decks and baselines).
+  for (const char* sub : {"5MW_OC4Semi_WSt_WavesWN", "5MW_Baseline"}) fs::copy(kDeckDir / sub, d / sub, fs::copy_options::recursive);
+  for (const auto& e : fs::directory_iterator(kDeckDir))
+    if (e.path().extension() == ".Elev") fs::copy(e.path(), d / e.path().filename());
   for (auto& e : fs::recursive_directory_iterator(d)) fs::permissions(e.path(), fs::perms::owner_write, fs::perm_options::add);
   return d / "5MW_OC4Semi_WSt_WavesWN" / "5MW_OC4Semi_WSt_WavesWN.fst";
 }
@@ -383,3 +386,35 @@ INSTANTIATE_TEST_SUITE_P(
                       BadMap{"nodetype", "1    fix", "1    fixed     418.8    725.383    depth   0     0     #     #     #", {kMap + ":8: Type: expected fix, vessel or connect, got 'fixed'"}},
                       BadMap{"lm", "repeat 240 120", "lm_model", {kMap + ":17 lm_model", "lumped-mass"}}),
     [](const ::testing::TestParamInfo<BadMap>& i) { return std::string(i.param.name); });
+
+// The OC3 spar deck as the r-test has it (data/openfast_r_test/5MW_OC3Spar_DLL_WTurb_WavesIrr):
+// WindType 3 names Wind/90m_12mps_twr.bts, absent, with its TurbSim input beside it: the field is
+// generated from 90m_12mps_twr.inp (URef 12 m/s at RefHt 90 m, IECturbc B, NTM: sigma_1 =
+// 0.14 (0.75 x 12 + 5.6) = 2.044 m/s, TurbSim's summary's 17.033 %; RandSeed1 13428), an
+// approximation named generated_wind; WaveNDAmp TRUE (SeaState.dat:32) is spectral_amplitudes; the
+// tapered member 2 (HydroDyn.dat:92, PropD 9.4 -> 6.5 m over 8 m) is 16 pieces of MDivSize 0.5 m,
+// the first at 9.4 - 2.9/32 = 9.309375 m; WvHiCOff 500 rad/s is cut at pi / WaveDT (0.25 s): 2 Hz.
+TEST(OpenFastDeck, Oc3SparDeck) {
+  const fs::path fst = kDeckDir / "5MW_OC3Spar_DLL_WTurb_WavesIrr" / "5MW_OC3Spar_DLL_WTurb_WavesIrr.fst";
+  const std::string e = import_error(fst, allow_all());
+  EXPECT_NE(e.find("--allow generated_wind"), std::string::npos) << e;
+  EXPECT_NE(e.find("--allow spectral_amplitudes"), std::string::npos) << e;
+  io::DeckImportOptions o = allow_all();
+  o.allow.insert("generated_wind");
+  o.allow.insert("spectral_amplitudes");
+  const io::DeckImport d = io::import_deck(fst.string(), fst.parent_path().string(), o);
+  const YAML::Node y = YAML::Load(d.yaml);
+  EXPECT_EQ(y["wind"]["type"].as<std::string>(), "turbulent");
+  EXPECT_DOUBLE_EQ(y["wind"]["speed_mps"].as<double>(), 12.0);
+  EXPECT_NEAR(y["wind"]["ti"].as<double>(), 0.170333, 1e-6);
+  EXPECT_EQ(y["wind"]["seed"].as<long>(), 13428);
+  EXPECT_EQ(y["wind"]["grid"]["ny"].as<int>(), 31);
+  const YAML::Node m = y["platform"]["hull"]["members"];
+  ASSERT_EQ(m.size(), 18u);  // 1 + 16 pieces + 1
+  EXPECT_DOUBLE_EQ(m[1]["diameter"].as<double>(), 9.309375);
+  EXPECT_DOUBLE_EQ(m[16]["diameter"].as<double>(), 6.590625);
+  EXPECT_DOUBLE_EQ(m[16]["end_b"][2].as<double>(), -4.0);
+  EXPECT_NE(d.yaml.find("cutoff_hz: [0, 2]"), std::string::npos);
+  EXPECT_EQ(y["mooring"]["model"].as<std::string>(), "quasi_static");
+  EXPECT_EQ(y["mooring"]["lines"].size(), 3u);
+}
