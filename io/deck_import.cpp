@@ -191,8 +191,10 @@ DeckImport import_deck(const std::string& fst_path, const std::string& case_dir,
       if (f.empty() || (f.rfind("B1", 0) == 0 && !pf)) dropped.push_back(n + " (" + e.substr(e.find('|') + 1) + ")");
       else if (std::find(chans.begin(), chans.end(), f) == chans.end()) chans.push_back(f);
     }
-    if (c.out.sections.count("rotor") == 0) chans.erase(std::remove_if(chans.begin(), chans.end(), [](const std::string& n) {
-      return n == "RotSpeed" || n == "GenSpeed" || n == "BldPitch1" || n == "GenTq" || n == "GenPwr" || n == "RotThrust" || n == "RotTorq";
+    if (sec["rotor"].empty()) chans.erase(std::remove_if(chans.begin(), chans.end(), [](const std::string& n) {
+      // without a rotor: its channels, and the hub-height wind (fowtsim samples it for the rotor)
+      return n == "RotSpeed" || n == "GenSpeed" || n == "BldPitch1" || n == "GenTq" || n == "GenPwr" || n == "RotThrust" || n == "RotTorq" ||
+             n.rfind("Wind1Vel", 0) == 0;
     }), chans.end());
     std::string l = "  channels: [";
     for (std::size_t i = 0; i < chans.size(); ++i) l += (i ? ", " : "") + chans[i];

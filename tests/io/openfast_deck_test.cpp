@@ -418,3 +418,19 @@ TEST(OpenFastDeck, Oc3SparDeck) {
   EXPECT_EQ(y["mooring"]["model"].as<std::string>(), "quasi_static");
   EXPECT_EQ(y["mooring"]["lines"].size(), 3u);
 }
+
+// A deck without aerodynamics (CompAero 0 and CompServo 0 in the .fst, as OpenFAST's OC3 spar
+// linearisation deck): no rotor in the case, and ElastoDyn's rotor channels (RotSpeed, GenSpeed,
+// RotThrust, RotTorq, ...) are left out of the outputs instead of failing the case as unknown.
+TEST(OpenFastDeck, NoAerodynamicsNoRotorChannels) {
+  const fs::path fst = copy_deck("noaero");
+  edit_line(fst, " CompAero ", "          0   CompAero        - x");
+  edit_line(fst, " CompServo ", "          0   CompServo       - x");
+  const std::string y = io::import_deck(fst.string(), fst.parent_path().string(), allow_all()).yaml;
+  EXPECT_EQ(y.find("\nrotor:"), std::string::npos);
+  const std::string ch = line_with(y, "  channels: [");
+  for (const char* n : {"RotSpeed", "GenSpeed", "GenPwr", "RotTorq"}) EXPECT_EQ(ch.find(std::string(" ") + n + ","), std::string::npos) << n;
+  EXPECT_NE(ch.find("PtfmPitch"), std::string::npos);
+  EXPECT_NO_THROW(io::load_case_text(y, fst.string() + " (imported)", {}));  // a valid case
+  fs::remove_all(fst.parent_path().parent_path());
+}
