@@ -16,6 +16,7 @@
 #include "analysis/model_stages.hpp"
 #include "analysis/static_equilibrium.hpp"
 #include "coupling/assembly.hpp"
+#include "hydro/wave_kinematics_cache.hpp"
 
 namespace fowt::analysis {
 
@@ -25,13 +26,24 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-Simulation::Simulation(const SystemDefinition& def) : def_(resolve_model_stages(def)) {
-  const auto t0 = std::chrono::steady_clock::now();
+Simulation::Simulation(const SystemDefinition& def) {
+  auto t0 = std::chrono::steady_clock::now();
+  const auto lap = [&t0](double& part) {
+    const auto t1 = std::chrono::steady_clock::now();
+    part = std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
+  };
+  def_ = resolve_model_stages(def);
+  lap(setup_.stages_s);
   System sys = build_system(def_);
   platform_ = std::move(sys.platform);
+  lap(setup_.build_s);
+  setup_.waves_s = std::min(sys.wave_setup_s, setup_.build_s);
+  setup_.build_s -= setup_.waves_s;
   const DynamicState s0 = initial_state();
   const RigidMotion pose0 = FloatingPlatform::unpack(s0.q, s0.v);
   if (def_.rotor) setup_rotor(pose0, std::move(sys.controller));
+  lap(setup_.operating_point_s);
   if (def_.sim.equilibrium) {
     const DynamicState s = initial_state();
     try {
@@ -46,9 +58,11 @@ Simulation::Simulation(const SystemDefinition& def) : def_(resolve_model_stages(
       q_equilibrium_ = static_equilibrium(*platform_, q, s.v).q;
     }
   }
+  lap(setup_.equilibrium_s);
   std::vector<std::string> names = def_.out.channels.empty() ? default_channel_names(*platform_) : def_.out.channels;
   channels_ = select_channels(*platform_, names, "outputs.channels");
-  wave_setup_wall_s_ = seconds_since(t0);
+  lap(setup_.channels_s);
+  wave_setup_wall_s_ = setup_.constructor_s();
 }
 
 void Simulation::setup_rotor(const RigidMotion& pose0, std::unique_ptr<control::Controller> ctrl) {
@@ -232,6 +246,7 @@ void Simulation::start(OutputSink* sink) {
   Stepper& st = *stepper_;
   st.t0 = std::chrono::steady_clock::now();
   st.sum.wave_setup_wall_s = wave_setup_wall_s_;
+  st.sum.setup = setup_;
   st.sink = sink;
   std::vector<ChannelInfo> info;
   for (const auto& c : channels_) info.push_back(c.info);
@@ -260,6 +275,7 @@ void Simulation::start(OutputSink* sink) {
     if (sink) sink->flush();
     throw;
   }
+  st.sum.setup.start_s = seconds_since(st.t0);
 }
 
 void Simulation::after_step(Stepper& st) {
@@ -347,6 +363,9 @@ RunSummary Simulation::finish() {
   if (st.sink) st.sink->flush();
   st.sum.t_reached_s = s.t_s;
   st.sum.wall_s = seconds_since(st.t0);
+  if (const hydro::WaveKinematicsCache* c = platform_->wave_cache()) {
+    st.sum.wave_table = {c->blocks_made(), c->block_samples(), c->size(), c->block_wall_s(), c->table_bytes()};
+  }
   return st.sum;
 }
 

@@ -17,10 +17,32 @@
 
 namespace fowt::analysis {
 
+/// Wall time of the set-up of a run, before its first step [s], by part.
+struct SetupTimes {
+  double stages_s = 0.0;             ///< model stages (the slender-body drift's RAOs)
+  double waves_s = 0.0;              ///< the sea's components and the kinematics table's plan (no samples yet)
+  double build_s = 0.0;              ///< the other models (hull, mooring, tower, rotor, ...)
+  double operating_point_s = 0.0;    ///< the rotor's steady operating point and pitch schedule
+  double equilibrium_s = 0.0;        ///< the static equilibrium
+  double channels_s = 0.0;           ///< the output channels
+  double start_s = 0.0;              ///< start(): controller, integrator, first row (the first kinematics block)
+  double constructor_s() const { return stages_s + waves_s + build_s + operating_point_s + equilibrium_s + channels_s; }
+  double total_s() const { return constructor_s() + start_s; }
+};
+
+/// The kinematics table's blocks (hydro/wave_kinematics_cache.hpp), made during the run.
+struct WaveTableStats {
+  std::size_t blocks = 0, block_samples = 0, points = 0;
+  double wall_s = 0.0;          ///< making them (inside the run's wall time)
+  std::size_t bytes = 0;        ///< held at most
+};
+
 struct RunSummary {
   double t_reached_s = 0.0;
-  double wall_s = 0.0;
-  double wave_setup_wall_s = 0.0;
+  double wall_s = 0.0;             ///< start() to finish(): the steps, the first row, the blocks of kinematics
+  double wave_setup_wall_s = 0.0;  ///< the Simulation's constructor (= setup.constructor_s())
+  SetupTimes setup;
+  WaveTableStats wave_table;
   IntegratorStats stats;
   std::vector<std::string> events;  ///< discrete events (line breaks ...), in order, with their time
   std::vector<RunEvent> event_log;  ///< the same, structured (for the events table)
@@ -99,6 +121,7 @@ class Simulation {
   std::unique_ptr<FloatingPlatform> platform_;
   std::vector<Channel> channels_;
   double wave_setup_wall_s_ = 0.0;
+  SetupTimes setup_;
   std::function<void(const std::string&)> on_event_;
   std::unique_ptr<ControlLoop> control_;
   std::optional<SteadyOperatingPoint> start_op_;

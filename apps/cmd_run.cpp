@@ -3,6 +3,7 @@
 // fowtsim check CASE.yaml [--set ...]: the same case read and its system built, nothing simulated.
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -64,13 +65,38 @@ void progress_bar(double f) {
   std::fflush(stderr);
 }
 
+/// The set-up's wall time by part, e.g. "0.41 s (read 0.02, waves 0.01, build 0.05, operating
+/// point 0.08, equilibrium 0.20, channels 0.00, start 0.05)".
+std::string setup_line(const analysis::SetupTimes& t, double read_s) {
+  char b[320];
+  std::snprintf(b, sizeof b,
+                "%.3f s (read %.3f, stages %.3f, waves %.3f, build %.3f, operating point %.3f, equilibrium %.3f, "
+                "channels %.3f, start %.3f)",
+                read_s + t.total_s(), read_s, t.stages_s, t.waves_s, t.build_s, t.operating_point_s, t.equilibrium_s,
+                t.channels_s, t.start_s);
+  return b;
+}
+
+/// The kinematics table's blocks, made during the run (inside wall_s).
+std::string wave_table_line(const analysis::WaveTableStats& w) {
+  if (w.points == 0) return "summed directly (no table)";
+  char b[320];
+  std::snprintf(b, sizeof b, "%zu blocks of %zu samples x %zu points made during the run in %.3f s, at most %.1f MB held",
+                w.blocks, w.block_samples, w.points, w.wall_s, static_cast<double>(w.bytes) / 1e6);
+  return b;
+}
+
 /// The run summary, <case>.sum.txt.
-void write_summary(std::ostream& sum, const RunArgs& a, const io::LoadedCase& c, const analysis::RunSummary& s) {
+void write_summary(std::ostream& sum, const RunArgs& a, const io::LoadedCase& c, const analysis::RunSummary& s,
+                   double read_s) {
   sum << "fowtsim " << FOWT_VERSION << " run summary\n"
       << "case: " << a.case_path << " (FNV-1a 64 " << c.content_hash << ")\n"
       << "simulated_s: " << s.t_reached_s << "\n"
       << "wall_s: " << s.wall_s << "\n"
       << "wave_setup_wall_s: " << s.wave_setup_wall_s << "\n"
+      << "setup_wall_s: " << read_s + s.setup.total_s() << "\n"
+      << "setup_wall: " << setup_line(s.setup, read_s) << "\n"
+      << "wave_kinematics_wall: " << wave_table_line(s.wave_table) << "\n"
       << "speed_simulated_per_wall: " << (s.wall_s > 0 ? s.t_reached_s / s.wall_s : 0.0) << "\n"
       << "steps: " << s.stats.steps << "\n"
       << "newton_iterations: " << s.stats.newton_iterations << "\n"
@@ -96,7 +122,9 @@ void print_warnings(const io::LoadedCase& c) {
 }
 
 int run_case(const RunArgs& a) {
+  const auto t_read = std::chrono::steady_clock::now();
   const io::LoadedCase c = io::load_any_case(a.case_path, a.overrides, deck_options("run", a.allow, a.hydro));
+  const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_read).count();
   print_warnings(c);  // even with --quiet: they say how the case was read
   coupling::SystemDefinition sys = c.system;
   sys.sim.threads = a.threads > 0 ? a.threads : default_threads();
@@ -139,7 +167,7 @@ int run_case(const RunArgs& a) {
   writer.close();
   staged.commit();
   for (const std::string& n : writer.notes()) std::fprintf(stderr, "fowtsim: note: %s\n", n.c_str());
-  write_whole(sum_path, [&](std::ostream& f) { write_summary(f, a, c, s); });
+  write_whole(sum_path, [&](std::ostream& f) { write_summary(f, a, c, s, read_s); });
   if (!s.event_log.empty()) {
     // The events table: one row per event, for scripts and plots.
     write_whole(ev_path, [&](std::ostream& ev) {
@@ -161,8 +189,9 @@ int run_case(const RunArgs& a) {
     return 128 + sig;
   }
   if (!a.quiet)
-    std::fprintf(stderr, "fowtsim: %g s simulated in %.2f s wall (%.0fx real time) -> %s\n", s.t_reached_s, s.wall_s,
-                 s.wall_s > 0 ? s.t_reached_s / s.wall_s : 0.0, out_path.c_str());
+    std::fprintf(stderr, "fowtsim: %g s simulated in %.2f s wall (%.0fx real time; set-up before the first step %.2f s) -> %s\n",
+                 s.t_reached_s, s.wall_s, s.wall_s > 0 ? s.t_reached_s / s.wall_s : 0.0, read_s + s.setup.total_s(),
+                 out_path.c_str());
   return 0;
 }
 

@@ -1,6 +1,7 @@
 #include "coupling/assembly.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <optional>
 
 #include "aero/wind_definition.hpp"
@@ -57,7 +58,8 @@ std::shared_ptr<const hydro::WaveKinematicsCache> kinematics_table(const SystemD
   // The strips at the pose the run starts from (its initial displacement; about its equilibrium).
   return std::make_shared<const hydro::WaveKinematicsCache>(field, hull.cache_points(initial_pose(def)),
                                                             def.sim.t_end_s + 2.0 * dt, dt,
-                                                            static_cast<std::size_t>(std::max(1, def.sim.threads)));
+                                                            static_cast<std::size_t>(std::max(1, def.sim.threads)),
+                                                            static_cast<std::size_t>(def.sim.wave_table_mb * 1048576.0));
 }
 
 /// The potential-flow hull, after the strips in the same stage (its loads join their HydroF*i),
@@ -115,10 +117,12 @@ System build_system(const SystemDefinition& def, const BuildOptions& options) {
     still_drift = hydro::DriftCoefficients{};
   }
   const hydro::DriftCoefficients* drift = def.wave_drift ? &*def.wave_drift : still_drift ? &*still_drift : nullptr;
+  const auto t_waves = std::chrono::steady_clock::now();
   auto waves = std::make_shared<const hydro::WaveField>(
       options.waves ? hydro::WaveField(hydro::discretise(def.waves, def.sea, def.wave_discretisation), def.sea,
                                        def.stretching)
                     : hydro::WaveField());
+  double wave_setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_waves).count();
   auto hull = std::make_shared<const hydro::Hull>(def.hull, def.sea);
   std::unique_ptr<mooring::MooringModel> moor = build_mooring(def, waves);
   std::vector<structure::RigidMass> masses = def.masses;
@@ -132,7 +136,11 @@ System build_system(const SystemDefinition& def, const BuildOptions& options) {
   sys.platform = std::make_unique<FloatingPlatform>(std::move(body), waves, def.sim.ramp, def.sim.free_dofs);
   FloatingPlatform& p = *sys.platform;
   // The load modules (coupling/load_module.hpp); their stages fix the order they are summed in.
-  p.add(std::make_unique<HullModule>(hull, waves, kinematics_table(def, *hull, *waves), def.current));
+  const auto t_table = std::chrono::steady_clock::now();
+  auto table = kinematics_table(def, *hull, *waves);
+  wave_setup_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_table).count();
+  sys.wave_setup_s = wave_setup_s;
+  p.add(std::make_unique<HullModule>(hull, waves, std::move(table), def.current));
   if (def.hull.potential_flow) p.add(potential_flow_module(def, *waves));
   if (moor) p.add(std::make_unique<MooringModule>(std::move(moor)));
   p.add(std::make_unique<AdditionalLoadsModule>(def.additional));

@@ -24,6 +24,7 @@ struct BuildOptions {
 struct System {
   std::unique_ptr<FloatingPlatform> platform;
   std::unique_ptr<control::Controller> controller;
+  double wave_setup_s = 0.0;  ///< wall time of the sea's components and the kinematics table's set-up [s]
 };
 
 /// Builds every model of `def` once. The stages that need a model first (the slender-body drift's

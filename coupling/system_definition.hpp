@@ -61,6 +61,7 @@ struct SimulationOptions {
   double initial_tower_ss_m = 0.0;  ///< ... in the first side-side mode [m]
   WaveKinematicsMode wave_kinematics = WaveKinematicsMode::automatic;
   double wave_cache_dt_s = 0.0;  ///< 0 = automatic (a tenth of the shortest wave period, at most 0.25 s)
+  double wave_table_mb = 64.0;   ///< the table's samples held at most [MB = 2^20 bytes]; longer runs stream it in blocks
   /// Threads the run may use (the wave-kinematics cache's build): the caller's budget, not the
   /// case's (`run --threads`; a sweep's designs 1 each, as the sweep runs designs in parallel).
   int threads = 1;

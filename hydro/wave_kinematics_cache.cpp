@@ -1,21 +1,23 @@
-/// \file Tabulated incident-wave kinematics at fixed points, Catmull-Rom interpolation in time.
+/// \file Incident-wave kinematics at fixed points made in blocks of time, Catmull-Rom interpolation in time.
 #include "hydro/wave_kinematics_cache.hpp"
 
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <bit>
+#include <chrono>
 #include <cstdint>
 #include <cmath>
 #include <complex>
+#include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <thread>
 #include <utility>
 
-#include <unsupported/Eigen/FFT>
-
 #include "core/error.hpp"
+#include "hydro/band_synthesis.hpp"
 
 namespace fowt::hydro {
 
@@ -84,37 +86,25 @@ double frequency_grid(const std::vector<WaveComponent>& comps, std::vector<long>
   return step;
 }
 
-/// The smallest 2^a 3^b 5^c (fast radices of the FFT) >= `need`, and at least 64.
-std::size_t smooth_length(double need) {
-  const auto smooth = [](std::size_t n) {
-    for (std::size_t p : {2u, 3u, 5u})
-      while (n % p == 0) n /= p;
-    return n == 1;
-  };
-  std::size_t n = std::max<std::size_t>(64, static_cast<std::size_t>(std::ceil(need)));
-  while (!smooth(n)) ++n;
-  return n;
-}
-
-/// Calls fill(i, work) for every i in [0, n) on `threads` threads (1 when 0; never more than n),
-/// each with its own workspace from make_work(). Items are claimed one at a time from a shared
+/// Calls fill(i, works[k]) for every i in [0, n) on works.size() threads (one thread per
+/// workspace; the caller makes no more than n). Items are claimed one at a time from a shared
 /// counter: which thread fills an item changes when, never what.
-template <class MakeWork, class Fill>
-void for_each_item(std::size_t n, std::size_t threads, const MakeWork& make_work, const Fill& fill) {
-  const std::size_t n_threads = std::max<std::size_t>(1, std::min(threads, n));
+template <class Work, class Fill>
+void for_each_item(std::size_t n, std::vector<Work>& works, const Fill& fill) {
   std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    auto w = make_work();
+  auto worker = [&](Work& w) {
     for (std::size_t i = next++; i < n; i = next++) fill(i, w);
   };
-  if (n_threads == 1) {
-    worker();
+  if (works.size() <= 1) {
+    worker(works.front());
     return;
   }
   std::vector<std::thread> pool;
-  for (std::size_t k = 0; k < n_threads; ++k) pool.emplace_back(worker);
+  for (Work& w : works) pool.emplace_back(worker, std::ref(w));
   for (std::thread& th : pool) th.join();
 }
+
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
 }  // namespace
 
@@ -128,52 +118,71 @@ struct WaveKinematicsCache::Tabulator {
   };
   /// Per-thread workspace; the component constants in structure-of-arrays form for the Wheeler loop.
   struct Work {
-    std::vector<double> cr, sr, th0, rc, rs, k, k2, m2kh, inv_1m, inv_1p, ch, sh, cc;
+    std::vector<double> cr, sr, th0, k, k2, m2kh, inv_1m, inv_1p, ch, sh, cc;
     std::vector<Coef> co;
-    Eigen::FFT<double> fft;  // per thread: it caches its twiddles
-    std::array<Eigen::VectorXcd, kChannels> spec;
-    std::array<Eigen::VectorXcd, kChannels / 2> series;
-    Eigen::VectorXcd packed;
+    std::array<std::vector<std::complex<double>>, kChannels> spec;  ///< per channel, bins 0 .. n_max
+    std::vector<std::complex<double>> packed;                       ///< two channels' band, -n_max .. n_max
+    std::array<std::vector<std::complex<double>>, kChannels / 2> series;  ///< per pair, the block's samples
+    BandSynthesis::Work synth;  // per thread: its FFT caches its twiddles
+    // The inverse DFT over the whole period (fill_by_ifft).
+    Eigen::FFT<double> fft;
+    std::array<Eigen::VectorXcd, kChannels> spec_n;
+    std::array<Eigen::VectorXcd, kChannels / 2> series_n;
+    Eigen::VectorXcd packed_n;
     explicit Work(std::size_t n)
-        : cr(n), sr(n), th0(n), rc(n), rs(n), k(n), k2(n), m2kh(n), inv_1m(n), inv_1p(n), ch(n), sh(n), cc(n), co(n) {
+        : cr(n), sr(n), th0(n), k(n), k2(n), m2kh(n), inv_1m(n), inv_1p(n), ch(n), sh(n), cc(n), co(n) {
       fft.SetFlag(Eigen::FFT<double>::Unscaled);
     }
   };
 
-  Tabulator(const WaveField& field, const std::vector<CachePoint>& points, std::vector<long> bins, std::size_t n_fft,
-            double dt_s, std::size_t n_times)
-      : field(field), cs(field.c_), nc(cs.size()), bins(std::move(bins)), n_fft(n_fft), dt_s(dt_s), t0(-dt_s),
-        n_times(n_times), wheeler(field.stretching() == Stretching::wheeler),
-        mean_level(field.environment().mean_level_m) {
+  Tabulator(const WaveField& field_in, const std::vector<CachePoint>& points, std::vector<long> bins_in,
+            std::size_t n_fft, double dt_s, std::size_t block, bool whole_period)
+      : field(field_in), cs(field.c_), nc(cs.size()), bins(std::move(bins_in)), n_fft(n_fft), dt_s(dt_s), t0(-dt_s),
+        n_block(block), whole_period(whole_period), n_max(bins.empty() ? 0 : static_cast<std::size_t>(*std::max_element(bins.begin(), bins.end()))),
+        wheeler(field.stretching() == Stretching::wheeler), mean_level(field.environment().mean_level_m) {
     // MacCamy-Fuchs factors, once per distinct radius.
     for (const CachePoint& p : points) {
       if (p.maccamy_fuchs_radius_m > 0.0 && !mf.count(p.maccamy_fuchs_radius_m)) {
         mf.emplace(p.maccamy_fuchs_radius_m, field.maccamy_fuchs_factors(p.maccamy_fuchs_radius_m));
       }
     }
+    if (n_fft > 0 && !whole_period) synth = BandSynthesis(n_fft, n_max, n_block);
+    if (n_fft == 0) {  // the one-step rotations of the recurrence, the same at every point
+      rc.resize(nc);
+      rs.resize(nc);
+      for (std::size_t j = 0; j < nc; ++j) {
+        rc[j] = std::cos(cs[j].omega * dt_s);
+        rs[j] = std::sin(cs[j].omega * dt_s);
+      }
+    }
   }
 
-  /// The n_times x kChannels samples of point `pt` into `out`.
-  void fill(const CachePoint& pt, Work& w, float* out) const {
+  /// The n_block x kChannels samples of point `pt` from stored sample s0 on into `out`.
+  void fill(const CachePoint& pt, std::size_t s0, const BandSynthesis::Phases& ph, Work& w, float* out) const {
     const double x = pt.position_m.x(), y = pt.position_m.y(), z = pt.position_m.z() - mean_level;
     const std::complex<double>* f =
         pt.maccamy_fuchs_radius_m > 0.0 ? mf.at(pt.maccamy_fuchs_radius_m).data() : nullptr;
     component_constants(x, y, w);
     const bool fixed_ok = depth_coefficients(z, f, w);
-    if (n_fft > 0) fill_by_fft(z, fixed_ok, w, out);
-    else fill_by_recurrence(z, fixed_ok, w, out);
+    if (n_fft > 0 && whole_period) fill_by_ifft(z, fixed_ok, s0, w, out);
+    else if (n_fft > 0) fill_by_fft(z, fixed_ok, ph, w, out);
+    else fill_by_recurrence(z, fixed_ok, s0, w, out);
   }
 
-  const WaveField& field;
+  const WaveField field;  ///< a copy: the blocks are made after the caller's field may be gone
   const std::vector<WaveField::Constants>& cs;
   const std::size_t nc;
   const std::vector<long> bins;  ///< the components' FFT bins (n_fft > 0)
   const std::size_t n_fft;       ///< 0: no FFT, the recurrence in time
   const double dt_s, t0;         ///< grid step, time of stored sample 0 [s]
-  const std::size_t n_times;
+  const std::size_t n_block;     ///< samples made per block (the block and the 3 after it)
+  const bool whole_period;       ///< n_fft > 0: by the inverse DFT over the period, else by chirp-z
+  const std::size_t n_max;       ///< highest bin
   const bool wheeler;
   const double mean_level;
   std::map<double, std::vector<std::complex<double>>> mf;  ///< MacCamy-Fuchs factors by radius
+  BandSynthesis synth;  ///< n_fft > 0: a block of the series of period n_fft from its band
+  std::vector<double> rc, rs;  ///< n_fft = 0: cos, sin of every component's omega dt
 
  private:
   Coef coef(std::size_t j, const WaveField::Ratios& r, const std::complex<double>* f) const {
@@ -194,7 +203,7 @@ struct WaveKinematicsCache::Tabulator {
     return k;
   }
 
-  /// The depth-ratio constants, phases at the point and one-step phasor rotations per component.
+  /// The depth-ratio constants and phases at the point per component.
   void component_constants(double x, double y, Work& w) const {
     for (std::size_t j = 0; j < nc; ++j) {
       // Exponent arguments kept in [-700, 0] for exp_nonpositive (ze in [-h, 0]): for kh > 700
@@ -207,8 +216,6 @@ struct WaveKinematicsCache::Tabulator {
       w.inv_1m[j] = cs[j].inv_1m;
       w.inv_1p[j] = cs[j].inv_1p;
       w.th0[j] = -cs[j].kx * x - cs[j].ky * y + cs[j].phase;
-      w.rc[j] = std::cos(cs[j].omega * dt_s);
-      w.rs[j] = std::sin(cs[j].omega * dt_s);
     }
   }
 
@@ -230,11 +237,59 @@ struct WaveKinematicsCache::Tabulator {
   }
 
   /// channel(t_m) = Re sum_j (A_j - i B_j) e^{i theta_j(t_m)}, theta_j = w_j (t0 + m dt) + th0_j,
-  /// w_j m dt = 2 pi n_j m / N: an unscaled inverse DFT of the binned coefficients.
-  void fill_by_fft(double z, bool fixed_ok, Work& w, float* out) const {
+  /// w_j m dt = 2 pi n_j m / N: an unscaled inverse DFT of the binned coefficients, evaluated on the
+  /// block's samples only (BandSynthesis).
+  void fill_by_fft(double z, bool fixed_ok, const BandSynthesis::Phases& ph, Work& w, float* out) const {
     const auto& co = w.co;
-    for (auto& x : w.spec) x.setZero(static_cast<Eigen::Index>(n_fft));
-    w.packed.resize(static_cast<Eigen::Index>(n_fft));
+    for (auto& x : w.spec) x.assign(n_max + 1, std::complex<double>(0.0, 0.0));
+    for (std::size_t j = 0; j < nc; ++j) {
+      const std::complex<double> e = std::polar(1.0, w.th0[j] + cs[j].omega * t0);
+      const auto b = static_cast<std::size_t>(bins[j]);
+      const double A[kChannels] = {fixed_ok ? co[j].u_c : 0.0,  fixed_ok ? co[j].v_c : 0.0, 0.0,
+                                   fixed_ok ? co[j].ax_c : 0.0, fixed_ok ? co[j].ay_c : 0.0,
+                                   fixed_ok ? co[j].az_c : 0.0, fixed_ok ? co[j].p_c : 0.0, cs[j].a};
+      const double B[kChannels] = {0.0, 0.0, fixed_ok ? co[j].w_s : 0.0, fixed_ok ? co[j].ax_s : 0.0,
+                                   fixed_ok ? co[j].ay_s : 0.0, 0.0, 0.0, 0.0};
+      for (std::size_t ch = 0; ch < kChannels; ++ch) w.spec[ch][b] += std::complex<double>(A[ch], -B[ch]) * e;
+    }
+    // Two real channels per complex series: with Hs(X)[n] = (X[n] + conj X[-n]) / 2 the series of
+    // Hs(X) is Re of that of X, real; so the series of Hs(X1) + i Hs(X2) is x1 + i x2. The bins are
+    // 1 .. n_max (< N/2), so one of X[n], X[-n] is zero for every n.
+    const std::size_t h = n_max;
+    w.packed.assign(2 * h + 1, std::complex<double>(0.0, 0.0));
+    for (std::size_t pair = 0; pair < kChannels / 2; ++pair) {
+      w.series[pair].resize(n_block);
+      // Without a fixed evaluation depth only the elevation is kept (the other channels are zero).
+      if (!fixed_ok && pair < 3) {
+        std::fill(w.series[pair].begin(), w.series[pair].end(), std::complex<double>(0.0, 0.0));
+        continue;
+      }
+      const auto& X1 = w.spec[2 * pair];
+      const auto& X2 = w.spec[2 * pair + 1];
+      for (std::size_t n = 1; n <= h; ++n) {
+        w.packed[h + n] = 0.5 * X1[n] + std::complex<double>(0.0, 1.0) * (0.5 * X2[n]);
+        w.packed[h - n] = 0.5 * std::conj(X1[n]) + std::complex<double>(0.0, 1.0) * (0.5 * std::conj(X2[n]));
+      }
+      synth.synthesise(w.packed.data(), ph, w.synth, w.series[pair].data());
+    }
+    for (std::size_t m = 0; m < n_block; ++m, out += kChannels) {
+      double acc[kChannels];
+      for (std::size_t pair = 0; pair < kChannels / 2; ++pair) {
+        acc[2 * pair] = w.series[pair][m].real();
+        acc[2 * pair + 1] = w.series[pair][m].imag();
+      }
+      double ze = 0.0, dz = 0.0;
+      if (!fixed_ok || !field.evaluation_depth(z, acc[7], ze, dz)) std::fill(acc, acc + 7, 0.0);
+      for (std::size_t ch = 0; ch < kChannels; ++ch) out[ch] = static_cast<float>(acc[ch]);
+    }
+  }
+
+  /// The same sums by the unscaled inverse DFT over the whole period (length N), then the block's
+  /// samples of it: cheaper than the chirp-z transform when the block is most of a period.
+  void fill_by_ifft(double z, bool fixed_ok, std::size_t s0, Work& w, float* out) const {
+    const auto& co = w.co;
+    for (auto& x : w.spec_n) x.setZero(static_cast<Eigen::Index>(n_fft));
+    w.packed_n.resize(static_cast<Eigen::Index>(n_fft));
     for (std::size_t j = 0; j < nc; ++j) {
       const std::complex<double> e = std::polar(1.0, w.th0[j] + cs[j].omega * t0);
       const auto b = static_cast<Eigen::Index>(bins[j]);
@@ -243,29 +298,29 @@ struct WaveKinematicsCache::Tabulator {
                                    fixed_ok ? co[j].az_c : 0.0, fixed_ok ? co[j].p_c : 0.0, cs[j].a};
       const double B[kChannels] = {0.0, 0.0, fixed_ok ? co[j].w_s : 0.0, fixed_ok ? co[j].ax_s : 0.0,
                                    fixed_ok ? co[j].ay_s : 0.0, 0.0, 0.0, 0.0};
-      for (std::size_t ch = 0; ch < kChannels; ++ch) w.spec[ch](b) += std::complex<double>(A[ch], -B[ch]) * e;
+      for (std::size_t ch = 0; ch < kChannels; ++ch) w.spec_n[ch](b) += std::complex<double>(A[ch], -B[ch]) * e;
     }
     // Two real channels per complex transform: with Hs(X)[n] = (X[n] + conj X[N-n]) / 2 the
     // inverse DFT of Hs(X) is Re IDFT(X), real; so IDFT(Hs(X1) + i Hs(X2)) = x1 + i x2.
     const auto N = static_cast<Eigen::Index>(n_fft);
     for (std::size_t pair = 0; pair < kChannels / 2; ++pair) {
-      const Eigen::VectorXcd& X1 = w.spec[2 * pair];
-      const Eigen::VectorXcd& X2 = w.spec[2 * pair + 1];
-      Eigen::VectorXcd& Y = w.packed;
+      const Eigen::VectorXcd& X1 = w.spec_n[2 * pair];
+      const Eigen::VectorXcd& X2 = w.spec_n[2 * pair + 1];
+      Eigen::VectorXcd& Y = w.packed_n;
       for (Eigen::Index n = 0; n < N; ++n) {
         const Eigen::Index r = n == 0 ? 0 : N - n;
         const std::complex<double> h1 = 0.5 * (X1(n) + std::conj(X1(r)));
         const std::complex<double> h2 = 0.5 * (X2(n) + std::conj(X2(r)));
         Y(n) = h1 + std::complex<double>(0.0, 1.0) * h2;
       }
-      w.fft.inv(w.series[pair], Y);
+      w.fft.inv(w.series_n[pair], Y);
     }
-    for (std::size_t m = 0; m < n_times; ++m, out += kChannels) {
+    for (std::size_t m = s0; m < s0 + n_block; ++m, out += kChannels) {
       const auto q = static_cast<Eigen::Index>(m % n_fft);  // the sea repeats with period T
       double acc[kChannels];
       for (std::size_t pair = 0; pair < kChannels / 2; ++pair) {
-        acc[2 * pair] = w.series[pair](q).real();
-        acc[2 * pair + 1] = w.series[pair](q).imag();
+        acc[2 * pair] = w.series_n[pair](q).real();
+        acc[2 * pair + 1] = w.series_n[pair](q).imag();
       }
       double ze = 0.0, dz = 0.0;
       if (!fixed_ok || !field.evaluation_depth(z, acc[7], ze, dz)) std::fill(acc, acc + 7, 0.0);
@@ -273,9 +328,10 @@ struct WaveKinematicsCache::Tabulator {
     }
   }
 
-  /// Sample by sample, the phasors advanced by their one-step rotations (re-seeded every kReseed).
-  void fill_by_recurrence(double z, bool fixed_ok, Work& w, float* out) const {
-    for (std::size_t m = 0; m < n_times; ++m, out += kChannels) {
+  /// Sample by sample from stored sample s0 (a re-seed: s0 % kReseed == 0), the phasors advanced
+  /// by their one-step rotations (re-seeded every kReseed).
+  void fill_by_recurrence(double z, bool fixed_ok, std::size_t s0, Work& w, float* out) const {
+    for (std::size_t m = s0; m < s0 + n_block; ++m, out += kChannels) {
       advance_phasors(m, w);
       double acc[kChannels] = {0, 0, 0, 0, 0, 0, 0, 0};
       if (wheeler) sum_wheeler(z, w, acc);
@@ -298,8 +354,8 @@ struct WaveKinematicsCache::Tabulator {
       return;
     }
     for (std::size_t j = 0; j < nc; ++j) {
-      const double c = w.cr[j] * w.rc[j] - w.sr[j] * w.rs[j];
-      w.sr[j] = w.sr[j] * w.rc[j] + w.cr[j] * w.rs[j];
+      const double c = w.cr[j] * rc[j] - w.sr[j] * rs[j];
+      w.sr[j] = w.sr[j] * rc[j] + w.cr[j] * rs[j];
       w.cr[j] = c;
     }
   }
@@ -345,19 +401,109 @@ struct WaveKinematicsCache::Tabulator {
   }
 };
 
+/// The tabulator, the two blocks held and the threads' workspaces.
+struct WaveKinematicsCache::Stream {
+  struct Block {
+    std::size_t first = kNone;  ///< first stored sample
+    std::vector<float> data;    ///< [point][sample first .. first + block + 2][channel]
+    std::uint64_t used = 0;     ///< look-up clock when last read
+  };
+  Tabulator tab;
+  std::vector<Tabulator::Work> works;  ///< one per thread
+  std::array<Block, 2> ring;
+  std::uint64_t clock = 0;
+  std::size_t made = 0;
+  double wall_s = 0.0;
+  BandSynthesis::Phases phases;
+
+  Stream(const WaveField& field, const std::vector<CachePoint>& points, std::vector<long> bins, std::size_t n_fft,
+         double dt_s, std::size_t stored, bool whole_period, std::size_t threads)
+      : tab(field, points, std::move(bins), n_fft, dt_s, stored, whole_period) {
+    const std::size_t n_threads = std::max<std::size_t>(1, std::min(threads, points.size()));
+    works.reserve(n_threads);
+    for (std::size_t k = 0; k < n_threads; ++k) works.emplace_back(tab.nc);
+  }
+
+  /// The block of stored samples first .. first + block + 2, made into the least recently used slot.
+  Block& make(std::size_t first, const std::vector<CachePoint>& points) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Block& b = ring[0].used <= ring[1].used ? ring[0] : ring[1];
+    const std::size_t stride = tab.n_block * kChannels;
+    b.first = kNone;
+    b.data.resize(points.size() * stride);
+    if (tab.n_fft > 0 && !tab.whole_period) tab.synth.phases(first, phases);
+    // Points are independent: each thread fills whole points (disjoint slices of the block).
+    for_each_item(points.size(), works, [&](std::size_t i, Tabulator::Work& w) {
+      tab.fill(points[i], first, phases, w, b.data.data() + i * stride);
+    });
+    b.first = first;
+    ++made;
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return b;
+  }
+};
+
+WaveKinematicsCache::WaveKinematicsCache() = default;
+WaveKinematicsCache::~WaveKinematicsCache() = default;
+WaveKinematicsCache::WaveKinematicsCache(WaveKinematicsCache&&) noexcept = default;
+WaveKinematicsCache& WaveKinematicsCache::operator=(WaveKinematicsCache&&) noexcept = default;
+
 WaveKinematicsCache::WaveKinematicsCache(const WaveField& field, std::vector<CachePoint> points, double t_end_s,
-                                         double dt_s, std::size_t threads)
+                                         double dt_s, std::size_t threads, std::size_t max_bytes,
+                                         std::size_t block_samples)
     : points_(std::move(points)), dt_s_(dt_s) {
   check_arguments(t_end_s, dt_s);
   std::vector<long> bins;
   const std::size_t n_fft = plan_fft(field, bins);
-  allocate(t_end_s, n_fft);
+  plan_grid(t_end_s);
   if (field.c_.empty() || points_.empty()) return;
-  const Tabulator tab(field, points_, std::move(bins), n_fft, dt_s_, n_stored_);
-  // Points are independent: each thread fills whole points (disjoint slices of data_).
-  for_each_item(
-      points_.size(), threads, [&] { return Tabulator::Work(tab.nc); },
-      [&](std::size_t i, Tabulator::Work& w) { tab.fill(points_[i], w, data_.data() + i * n_stored_ * kChannels); });
+  const std::size_t per_sample = points_.size() * kChannels * sizeof(float);
+  // One block of every stored sample when it fits in max_bytes: the run's grid, or one period and
+  // three guards for a sea that repeats (the FFT's) when the run is longer, read modulo the period.
+  const std::size_t stored = n_fft > 0 && n_times_ > n_fft + 3 ? n_fft + 3 : n_times_;
+  bool whole_period = false;
+  if (block_samples == 0 && stored * per_sample <= max_bytes) {
+    period_samples_ = stored < n_times_ ? n_fft : 0;
+    n_stored_ = stored;
+    // By the inverse DFT over the period (4 transforms of N per point), unless chirp-z transforms
+    // of the band and the block (8 of L) cost less: a run shorter than the period.
+    const std::size_t band = n_fft > 0 ? 2 * static_cast<std::size_t>(*std::max_element(bins.begin(), bins.end())) + 1 : 0;
+    whole_period = n_fft > 0 && (period_samples_ > 0 || 2 * smooth_fft_length(static_cast<double>(band + stored - 1)) >= n_fft);
+    block_ = kNone;
+  } else {
+    // Streamed: two blocks of `block_` samples (and 3 guards each) within max_bytes, starting on a
+    // re-seed of the recurrence (multiples of kReseed samples); at least 4 kReseed samples.
+    const auto round_up = [](std::size_t n) { return (n + kReseed - 1) / kReseed * kReseed; };
+    if (block_samples == 0) {
+      const std::size_t fit = max_bytes / (2 * per_sample);
+      block_samples = std::clamp<std::size_t>(fit > 3 ? fit - 3 : 0, 4 * kReseed, std::size_t{1} << 20) / kReseed * kReseed;
+    }
+    block_ = round_up(std::max<std::size_t>(1, block_samples));
+    n_stored_ = block_ + 3;
+  }
+  stream_ = std::make_unique<Stream>(field, points_, std::move(bins), n_fft, dt_s_, n_stored_, whole_period, threads);
+}
+
+std::size_t WaveKinematicsCache::table_bytes() const {
+  if (!stream_) return 0;
+  return (block_ == kNone ? 1 : 2) * points_.size() * n_stored_ * kChannels * sizeof(float);
+}
+
+std::size_t WaveKinematicsCache::block_samples() const { return block_ == kNone ? n_stored_ : block_; }
+
+std::size_t WaveKinematicsCache::blocks_made() const { return stream_ ? stream_->made : 0; }
+double WaveKinematicsCache::block_wall_s() const { return stream_ ? stream_->wall_s : 0.0; }
+
+const float* WaveKinematicsCache::samples(std::size_t i, std::size_t m) const {
+  static const float kZeros[4 * kChannels] = {};
+  if (!stream_) return kZeros;
+  Stream& st = *stream_;
+  // Samples m .. m+3 lie in that block and its 3 guards (one block of every stored sample: block_ = kNone).
+  const std::size_t first = block_ == kNone ? 0 : m / block_ * block_;
+  Stream::Block* b = st.ring[0].first == first ? &st.ring[0] : st.ring[1].first == first ? &st.ring[1] : nullptr;
+  if (!b) b = &st.make(first, points_);
+  b->used = ++st.clock;
+  return b->data.data() + (i * n_stored_ + (m - first)) * kChannels;
 }
 
 void WaveKinematicsCache::check_arguments(double t_end_s, double dt_s) const {
@@ -380,30 +526,25 @@ void WaveKinematicsCache::check_arguments(double t_end_s, double dt_s) const {
 
 std::size_t WaveKinematicsCache::plan_fft(const WaveField& field, std::vector<long>& bins) {
   // Fast path: components on an equally spaced frequency grid (every spectral sea `discretise`
-  // makes) and a stretching that does not move the evaluation depth with time: one inverse FFT
-  // per pair of channels and point over the repeat period T = 2 pi / d_omega, on N = 2^a 3^b 5^c samples with
-  // dt = T / N <= the requested dt. Wheeler stretching keeps the exact per-sample summation.
+  // makes) and a stretching that does not move the evaluation depth with time: the samples of the
+  // inverse DFT per pair of channels and point over the repeat period T = 2 pi / d_omega, on
+  // N = 2^a 3^b 5^c samples with dt = T / N <= the requested dt, made block by block
+  // (BandSynthesis). Wheeler stretching keeps the exact per-sample summation.
   const double d_omega = field.stretching() == Stretching::wheeler ? 0.0 : frequency_grid(field.components(), bins);
   if (!(d_omega > 0.0)) return 0;
   const double period = 2.0 * 3.14159265358979323846 / d_omega;
   const long n_max = *std::max_element(bins.begin(), bins.end());
   // dt = T/N <= the requested dt, and no aliasing of the highest bin.
   const double need = std::max(period / dt_s_ * (1.0 - 1e-12), 2.0 * static_cast<double>(n_max) + 1.0);
-  const std::size_t n_fft = smooth_length(need);
+  const std::size_t n_fft = smooth_fft_length(need, 64);
   dt_s_ = period / static_cast<double>(n_fft);
   return n_fft;
 }
 
-void WaveKinematicsCache::allocate(double t_end_s, std::size_t n_fft) {
+void WaveKinematicsCache::plan_grid(double t_end_s) {
   const std::size_t n_grid = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(t_end_s / dt_s_ - 1e-9)) + 1);
   t_last_s_ = static_cast<double>(n_grid - 1) * dt_s_;
   n_times_ = n_grid + 2;
-  // A sea that repeats (the FFT's) is stored over one period and three guards, read modulo the
-  // period: a run longer than the period takes no more memory (the stored samples are those the
-  // full grid would hold, so the values are the same to the bit).
-  period_samples_ = n_fft > 0 && n_times_ > n_fft + 3 ? n_fft : 0;
-  n_stored_ = period_samples_ > 0 ? period_samples_ + 3 : n_times_;
-  data_.assign(points_.size() * n_stored_ * kChannels, 0.0f);
 }
 
 std::size_t WaveKinematicsCache::stencil(double t_s, double w[4]) const {
@@ -425,7 +566,7 @@ std::size_t WaveKinematicsCache::stencil(double t_s, double w[4]) const {
 FluidKinematics WaveKinematicsCache::kinematics(std::size_t i, double t_s) const {
   double w[4];
   const std::size_t m = stencil(t_s, w);
-  const float* d = data_.data() + (i * n_stored_ + m) * kChannels;
+  const float* d = samples(i, m);
   double v[7] = {0, 0, 0, 0, 0, 0, 0};
   for (std::size_t q = 0; q < 4; ++q) {
     for (std::size_t ch = 0; ch < 7; ++ch) v[ch] += w[q] * static_cast<double>(d[q * kChannels + ch]);
@@ -440,7 +581,7 @@ FluidKinematics WaveKinematicsCache::kinematics(std::size_t i, double t_s) const
 double WaveKinematicsCache::elevation(std::size_t i, double t_s) const {
   double w[4];
   const std::size_t m = stencil(t_s, w);
-  const float* d = data_.data() + (i * n_stored_ + m) * kChannels + 7;
+  const float* d = samples(i, m) + 7;
   return w[0] * d[0] + w[1] * d[kChannels] + w[2] * d[2 * kChannels] + w[3] * d[3 * kChannels];
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-/// \file Precomputed incident-wave kinematics at fixed points on a time grid, interpolated in time.
+/// \file Incident-wave kinematics at fixed points on a time grid, made in blocks as a run reads them, interpolated in time.
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "core/types.hpp"
@@ -15,23 +16,41 @@ struct CachePoint {
 };
 
 /// Kinematics (velocity, acceleration, dynamic pressure, and the elevation above the point's
-/// x, y) tabulated on t = 0, dt, ..., t_end at each point, then interpolated with cubic
-/// Hermite (Catmull-Rom) splines in time. Cost per look-up is independent of the number of wave
+/// x, y) sampled on t = 0, dt, ..., t_end at each point, then interpolated with cubic Hermite
+/// (Catmull-Rom) splines in time. Cost per look-up is independent of the number of wave
 /// components. Values equal WaveField's at the grid times (same formulas, same stretching) up to
 /// float rounding (storage is float: 8 channels x 4 bytes per point and sample). Construction
-/// throws InputError for dt <= 0, t_end < 0 or a non-finite point. Built by an inverse FFT per
-/// point for a spectral sea on an equally spaced frequency grid (any stretching but Wheeler), else
-/// with a phasor recurrence in time per point (e^{i w (t+dt)} = e^{i w t} e^{i w dt}, re-seeded
-/// exactly every 64 steps). Wheeler stretching is applied exactly per sample (depth profiles
-/// re-evaluated at the stretched depth every sample).
+/// throws InputError for dt <= 0, t_end < 0 or a non-finite point.
+///
+/// Streamed: the samples are made in blocks of block_samples() as the look-ups reach them, and at
+/// most two blocks are held (the two last used), so memory does not grow with the run
+/// (table_bytes()) and the set-up makes no sample at all. A block is made for all points at once:
+/// for a spectral sea on an equally spaced frequency grid (any stretching but Wheeler), by a
+/// chirp-z transform per pair of channels and point (BandSynthesis: the same sums as the inverse
+/// DFT over the sea's repeat period T = 2 pi / d_omega on N = 2^a 3^b 5^c samples, dt = T / N);
+/// else with a phasor recurrence in time per point (e^{i w (t+dt)} = e^{i w t} e^{i w dt},
+/// re-seeded exactly every 64 samples, blocks starting on a re-seed). Wheeler stretching is
+/// applied exactly per sample (depth profiles re-evaluated at the stretched depth every sample).
+/// A sample's value does not depend on the block it is made in, nor on the order of the look-ups.
 ///
 /// Points are independent: `threads` threads (the caller's budget; 0 is taken as 1, never more
-/// than the points) each take whole points, so the table is bit-identical whatever the count.
+/// than the points) each take whole points of a block, so the samples are bit-identical whatever
+/// the count. The look-ups are const but fill the blocks: one cache must not be read from two
+/// threads at once (a run owns its cache; runs share nothing).
 class WaveKinematicsCache {
  public:
-  WaveKinematicsCache() = default;
+  WaveKinematicsCache();
+  /// Samples held at most by default [bytes] (the table of a run that needs no more is made whole).
+  static constexpr std::size_t kDefaultBytes = std::size_t{64} << 20;
+  /// max_bytes: the samples held at most. When every sample the run reads (its grid, or one period
+  /// of a repeating sea) fits, they are one block, made at the first look-up; else two blocks of
+  /// the largest length that fits (a multiple of 64, at least 256). block_samples > 0: streamed in
+  /// blocks of that length (rounded up to a multiple of 64) whatever max_bytes.
   WaveKinematicsCache(const WaveField& field, std::vector<CachePoint> points, double t_end_s, double dt_s,
-                      std::size_t threads = 1);
+                      std::size_t threads = 1, std::size_t max_bytes = kDefaultBytes, std::size_t block_samples = 0);
+  ~WaveKinematicsCache();
+  WaveKinematicsCache(WaveKinematicsCache&&) noexcept;
+  WaveKinematicsCache& operator=(WaveKinematicsCache&&) noexcept;
 
   std::size_t size() const { return points_.size(); }
   /// Kinematics at point `i` and time t (0 <= t <= t_end; beyond, clamped).
@@ -40,14 +59,20 @@ class WaveKinematicsCache {
   double elevation(std::size_t i, double t_s) const;
   const CachePoint& point(std::size_t i) const { return points_[i]; }
 
-  /// Bytes of the table (one period for a repeating sea, however long the run).
-  std::size_t table_bytes() const { return data_.size() * sizeof(float); }
+  /// Bytes of the samples held at most (two blocks), however long the run.
+  std::size_t table_bytes() const;
+  /// Samples per block (each block also holds the 3 after it that the spline needs).
+  std::size_t block_samples() const;
+  /// Blocks made so far and the wall time spent making them [s] (they are made during the run).
+  std::size_t blocks_made() const;
+  double block_wall_s() const;
   /// Time step of the grid [s] and the last grid time (>= t_end) [s].
   double dt() const { return dt_s_; }
   double t_end() const { return t_last_s_; }
 
  private:
-  struct Tabulator;  ///< fills one point's samples (wave_kinematics_cache.cpp)
+  struct Tabulator;  ///< makes one point's samples of a block (wave_kinematics_cache.cpp)
+  struct Stream;     ///< the tabulator, the two blocks, the threads' workspaces
 
   /// InputError unless dt > 0, t_end >= 0 and every point finite (radius >= 0).
   void check_arguments(double t_end_s, double dt_s) const;
@@ -55,21 +80,23 @@ class WaveKinematicsCache {
   /// length, the components' bins in `bins`, and dt_s_ refined to the repeat period / length;
   /// else 0 (no FFT, dt_s_ kept).
   std::size_t plan_fft(const WaveField& field, std::vector<long>& bins);
-  /// The time grid for t_end at dt_s_ (t_last_s_, n_times_) and the zeroed table: the whole grid,
-  /// or one period of it for a sea that repeats (n_fft > 0) when the run is longer.
-  void allocate(double t_end_s, std::size_t n_fft);
+  /// The time grid for t_end at dt_s_ (t_last_s_, n_times_).
+  void plan_grid(double t_end_s);
 
-  /// Catmull-Rom weights and the first of the four samples around t (clamped to [0, t_last]).
+  /// Catmull-Rom weights and the first of the four stored samples around t (clamped to [0, t_last]).
   std::size_t stencil(double t_s, double w[4]) const;
+  /// Point i's stored samples m .. m+3 (8 channels each), making their block if it is not held.
+  const float* samples(std::size_t i, std::size_t m) const;
 
   std::vector<CachePoint> points_;
   double dt_s_ = 0.0;
   double t_last_s_ = 0.0;   ///< last grid time (n_grid - 1) dt [s]
   std::size_t n_times_ = 0;  ///< stored samples per point: the grid 0..t_last plus one guard sample
                              ///< at -dt and one at t_last + dt, so the spline is centred everywhere
-  std::size_t period_samples_ = 0;  ///< > 0: the table holds one period of that many samples (read modulo)
-  std::size_t n_stored_ = 0;        ///< stored samples per point (n_times_, or the period + 3 guards)
-  std::vector<float> data_;  ///< [point][stored time][channel], channels u v w ax ay az p eta
+  std::size_t block_ = 0;    ///< samples per streamed block; kNone (max): one block of every stored sample
+  std::size_t n_stored_ = 0;  ///< samples per point in a block (the streamed block and its 3 guards)
+  std::size_t period_samples_ = 0;  ///< > 0: one block of one period (and 3 guards), read modulo
+  std::unique_ptr<Stream> stream_;  ///< null without components or points (all zero)
 };
 
 }  // namespace fowt::hydro

@@ -13,7 +13,8 @@ const std::vector<std::string> kDofNames = {"surge", "sway", "heave", "roll", "p
 }
 
 void read_simulation(const Node& n, coupling::SystemDefinition& sys) {
-  n.allow_only({"dt", "t_end", "integrator", "ramp", "initial", "dofs", "seed", "wave_kinematics", "wave_cache_dt"});
+  n.allow_only({"dt", "t_end", "integrator", "ramp", "initial", "dofs", "seed", "wave_kinematics", "wave_cache_dt",
+                 "wave_table_mb"});
   coupling::SimulationOptions& o = sys.sim;
   o.dt_s = n.positive("dt");
   o.t_end_s = n.positive("t_end");
@@ -28,6 +29,7 @@ void read_simulation(const Node& n, coupling::SystemDefinition& sys) {
                       : wk == "exact" ? coupling::WaveKinematicsMode::exact
                                       : coupling::WaveKinematicsMode::automatic;
   o.wave_cache_dt_s = n.non_negative("wave_cache_dt", 0.0);
+  o.wave_table_mb = n.positive("wave_table_mb", o.wave_table_mb);
 
   if (auto integ = n.optional_child("integrator")) {
     const std::string type = integ->choice("type", {"hht", "arkode"}, "hht");

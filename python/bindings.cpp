@@ -209,6 +209,7 @@ py::dict summary_dict(const analysis::RunSummary& s) {
   sum["t_reached_s"] = s.t_reached_s;
   sum["wall_s"] = s.wall_s;
   sum["wave_setup_wall_s"] = s.wave_setup_wall_s;
+  sum["setup_wall_s"] = s.setup.total_s();  // the Simulation's set-up and start() (no case reading)
   sum["speed"] = s.wall_s > 0 ? s.t_reached_s / s.wall_s : 0.0;
   sum["steps"] = s.stats.steps;
   sum["newton_iterations"] = s.stats.newton_iterations;

@@ -342,6 +342,9 @@ TEST(HullOc4, EvaluateTimingWithCache) {
   cur.kind = CurrentKind::uniform;
   cur.surface_speed_ms = 0.5;
   const int n = 2000;
+  // The table's samples are made at its first look-up (one block for this 30 s run): that
+  // allocates, once; the evaluations after it allocate nothing.
+  hull.evaluate(0.0, body, WaveInput{&field, &cache}, cur, 1.0, out);
   const long before = g_allocations.load();
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < n; ++i) hull.evaluate(0.01 * i, body, WaveInput{&field, &cache}, cur, 1.0, out);

@@ -188,3 +188,93 @@ TEST(CacheKinematics, RunsLongerThanTheRepeatPeriodStoreOnePeriod) {
 
 }  // namespace
 }  // namespace fowt::hydro
+
+namespace fowt::hydro {
+namespace {
+
+// Streamed in blocks (#26 item 3): a table made 64 samples at a time, two blocks held, equals the
+// exact field (WaveField's sum of the components, the closed form) at grid times on both sides of
+// every block boundary, to the float rounding of the stored value, as the table made whole does;
+// and it equals that whole table to the bit (the recurrence: blocks start on its re-seeds) or
+// within one float rounding (the FFT path: the chirp-z sums round differently from the inverse
+// DFT's in the 16th digit, which moves a float only when it lies within that of a rounding edge).
+// Its memory does not grow with the run; look-ups back in time remake a block to the same floats.
+TEST(CacheKinematics, StreamedBlocksEqualTheWholeTableAndTheExactField) {
+  for (Stretching st : {Stretching::vertical, Stretching::wheeler}) {
+    const IrregularSea sea(st);
+    const double dt = 2.0 * kPi / sea.w_max / 10.0, t_end = 200.0;
+    const std::vector<CachePoint> pts{{Vec3(0, 0, 1.0 - 12.0), 0.0},
+                                      {Vec3(-5.0, 8.0, 1.0 - 6.0), 6.5},  // MacCamy-Fuchs
+                                      {Vec3(3.0, 3.0, 1.0 + 0.4), 0.0}};  // wets and dries
+    const WaveKinematicsCache whole(sea.field, pts, t_end, dt);
+    const WaveKinematicsCache streamed(sea.field, pts, t_end, dt, 2, WaveKinematicsCache::kDefaultBytes, 64);
+    const WaveKinematicsCache longer(sea.field, pts, 10.0 * t_end, dt, 1, WaveKinematicsCache::kDefaultBytes, 64);
+    ASSERT_EQ(streamed.dt(), whole.dt());
+    EXPECT_EQ(streamed.block_samples(), 64u);
+    EXPECT_EQ(streamed.table_bytes(), 2u * pts.size() * (64u + 3u) * 8u * sizeof(float));
+    EXPECT_EQ(longer.table_bytes(), streamed.table_bytes()) << "memory independent of the run's length";
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      std::array<double, 8> s2{};
+      for (int m = 0; m < 400; ++m) {
+        const auto v = field_channels(sea.field, pts[i], t_end * m / 400);
+        for (int c = 0; c < 8; ++c) s2[c] += v[c] * v[c] / 400;
+      }
+      // Grid samples g = 64 q - 3 .. 64 q + 2 straddle the boundary of blocks q - 1 and q (stored
+      // sample = g + 1), read on the grid and between grid times.
+      for (std::size_t q = 1; q * 64 * streamed.dt() < t_end; ++q) {
+        for (int k = -3; k <= 2; ++k) {
+          const double g = static_cast<double>(64 * q) + k;
+          const double t = g * streamed.dt();
+          const auto ref = field_channels(sea.field, pts[i], t);
+          const auto got = channels(streamed.kinematics(i, t), streamed.elevation(i, t));
+          const auto w = channels(whole.kinematics(i, t), whole.elevation(i, t));
+          for (int c = 0; c < 8; ++c) {
+            EXPECT_NEAR(got[c], ref[c], 2e-7 * std::abs(ref[c]) + 1e-9 * std::sqrt(s2[c]) + 1e-30)
+                << "point " << i << " channel " << c << " t " << t << " stretching " << int(st);
+            if (st == Stretching::wheeler) EXPECT_EQ(got[c], w[c]) << "point " << i << " channel " << c << " t " << t;
+            else EXPECT_NEAR(got[c], w[c], 1.2e-7 * std::abs(w[c]) + 1e-30) << "point " << i << " channel " << c << " t " << t;
+          }
+          const double tm = t + 0.37 * streamed.dt();
+          const auto a = channels(streamed.kinematics(i, tm), streamed.elevation(i, tm));
+          const auto b = channels(whole.kinematics(i, tm), whole.elevation(i, tm));
+          for (int c = 0; c < 8; ++c) EXPECT_NEAR(a[c], b[c], 1e-6 * std::sqrt(s2[c]) + 1e-30) << "t " << tm;
+        }
+      }
+    }
+    // Back in time and forth again: the blocks are remade, the floats the same.
+    const double t_late = 0.9 * t_end, t_early = 0.1 * t_end;
+    const auto first = channels(streamed.kinematics(1, t_late), streamed.elevation(1, t_late));
+    (void)streamed.kinematics(1, t_early);
+    (void)streamed.kinematics(1, 0.5 * t_end);
+    EXPECT_EQ(channels(streamed.kinematics(1, t_late), streamed.elevation(1, t_late)), first);
+    EXPECT_GT(streamed.blocks_made(), 3u);
+    // Past the sea's repeat period (300 s; FFT path) the streamed blocks still equal the exact field.
+    for (double t : {333.3, 1234.5, 1999.0}) {
+      const auto ref = field_channels(sea.field, pts[0], t);
+      const auto got = channels(longer.kinematics(0, t), longer.elevation(0, t));
+      for (int c = 0; c < 8; ++c) EXPECT_NEAR(got[c], ref[c], 0.01 * (std::abs(ref[c]) + 0.1)) << "t " << t;
+    }
+  }
+}
+
+// The table is held whole when it fits in max_bytes (one block, made at the first look-up), and
+// streamed in two blocks within max_bytes when it does not.
+TEST(CacheKinematics, HeldWholeWhenItFitsElseStreamedWithinTheBudget) {
+  const IrregularSea sea(Stretching::vertical);
+  std::vector<CachePoint> pts(40, CachePoint{Vec3(0, 0, -5.0), 0.0});
+  const double dt = 0.5;
+  const WaveKinematicsCache small(sea.field, pts, 100.0, dt);
+  EXPECT_EQ(small.blocks_made(), 0u) << "no sample is made before the first look-up";
+  EXPECT_GE(small.block_samples(), static_cast<std::size_t>(100.0 / small.dt()));
+  (void)small.elevation(0, 50.0);
+  EXPECT_EQ(small.blocks_made(), 1u);
+  const std::size_t budget = 700000;  // below the period's 40 x 603 samples x 32 bytes = 771,840
+  const WaveKinematicsCache tight(sea.field, pts, 3000.0, dt, 1, budget);
+  EXPECT_LE(tight.table_bytes(), budget);
+  EXPECT_EQ(tight.block_samples() % 64, 0u);
+  for (double t = 0.0; t < 3000.0; t += 7.0) (void)tight.elevation(3, t);
+  EXPECT_GT(tight.blocks_made(), 1u);
+}
+
+}  // namespace
+}  // namespace fowt::hydro

@@ -59,6 +59,9 @@ def compare_file(a_path, b_path, rtol, report, roots):
     # The result folders' own paths, in messages, are not results.
     a = [l.replace(roots[0], "OUT") for l in a]
     b = [l.replace(roots[1], "OUT") for l in b]
+    # Clock readings are left out whole: a line of them added or dropped is not a result.
+    a = [l for l in a if not any(p.search(l) for p in VOLATILE)]
+    b = [l for l in b if not any(p.search(l) for p in VOLATILE)]
     if os.path.basename(a_path) == "stdout":  # threads' lines come in any order
         a, b = sorted(a), sorted(b)
     cols = volatile_columns(a) if a_path.endswith(".csv") else set()
