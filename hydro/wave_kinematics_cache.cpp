@@ -465,10 +465,16 @@ WaveKinematicsCache::WaveKinematicsCache(const WaveField& field, std::vector<Cac
   if (block_samples == 0 && stored * per_sample <= max_bytes) {
     period_samples_ = stored < n_times_ ? n_fft : 0;
     n_stored_ = stored;
-    // By the inverse DFT over the period (4 transforms of N per point), unless chirp-z transforms
-    // of the band and the block (8 of L) cost less: a run shorter than the period.
+    // By the inverse DFT over the period (4 transforms of N per point).
     const std::size_t band = n_fft > 0 ? 2 * static_cast<std::size_t>(*std::max_element(bins.begin(), bins.end())) + 1 : 0;
-    whole_period = n_fft > 0 && (period_samples_ > 0 || 2 * smooth_fft_length(static_cast<double>(band + stored - 1)) >= n_fft);
+    // The chirp-z transform of one block of the band would cost less than the period's inverse
+    // DFT for a run shorter than about half the period (2 L < N, L = smooth(band + stored - 1):
+    // the demo case's 60 s set-up 0.44 s instead of 1.2 s), but its floats differ from the old
+    // table's at rounding edges (one float ulp at one sample in about 10^7), which moves a run's
+    // outputs in their 8th digit: a table held whole keeps the inverse DFT, bit-identical to the
+    // table before it was streamed.
+    (void)band;
+    whole_period = n_fft > 0;
     block_ = kNone;
   } else {
     // Streamed: two blocks of `block_` samples (and 3 guards each) within max_bytes, starting on a

@@ -25,9 +25,11 @@ struct CachePoint {
 /// Streamed: the samples are made in blocks of block_samples() as the look-ups reach them, and at
 /// most two blocks are held (the two last used), so memory does not grow with the run
 /// (table_bytes()) and the set-up makes no sample at all. A block is made for all points at once:
-/// for a spectral sea on an equally spaced frequency grid (any stretching but Wheeler), by a
-/// chirp-z transform per pair of channels and point (BandSynthesis: the same sums as the inverse
-/// DFT over the sea's repeat period T = 2 pi / d_omega on N = 2^a 3^b 5^c samples, dt = T / N);
+/// for a spectral sea on an equally spaced frequency grid (any stretching but Wheeler), by the
+/// inverse DFT per pair of channels and point over the sea's repeat period T = 2 pi / d_omega on
+/// N = 2^a 3^b 5^c samples (dt = T / N) when the table is held whole, and by a chirp-z transform of
+/// the sea's band when it is streamed (BandSynthesis: the same sums, rounded differently in the
+/// 16th digit, so a stored float may differ by its last bit at a rounding edge);
 /// else with a phasor recurrence in time per point (e^{i w (t+dt)} = e^{i w t} e^{i w dt},
 /// re-seeded exactly every 64 samples, blocks starting on a re-seed). Wheeler stretching is
 /// applied exactly per sample (depth profiles re-evaluated at the stretched depth every sample).

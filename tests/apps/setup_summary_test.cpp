@@ -36,7 +36,7 @@ void check_setup_line(const std::string& sum) {
   for (int k = 2; k <= 9; ++k) parts += std::stod(m[k]);
   EXPECT_NEAR(std::stod(m[1]), parts, 8 * 0.0005 + 1e-12) << "the parts add up to the total (3 decimals each)";
   std::smatch w;
-  ASSERT_TRUE(std::regex_search(sum, w, std::regex(R"(setup_wall_s: ([0-9.e+-]+))"))) << sum;
+  ASSERT_TRUE(std::regex_search(sum, w, std::regex(R"(\nsetup_wall_s: ([0-9.e+-]+))"))) << sum;
   EXPECT_NEAR(std::stod(w[1]), std::stod(m[1]), 0.0005 + 1e-12);
 }
 
