@@ -1,5 +1,7 @@
 #include "analysis/simulation.hpp"
 
+#include "control/shutdown_controller.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -93,6 +95,9 @@ void Simulation::setup_rotor(const RigidMotion& pose0, std::unique_ptr<control::
   }
   start_rotor_speed_rads_ = omega0;
   rc->set_demands(torque0, pitch0, brake0);
+  // `rotor.shutdown` (a grid loss, DLC 2.1): the operating controller wrapped, after the steady
+  // start above has read it.
+  if (ctrl && rs.shutdown) ctrl = std::make_unique<control::ShutdownController>(std::move(ctrl), *rs.shutdown);
   if (ctrl) control_ = std::make_unique<ControlLoop>(std::move(ctrl), *rc);
 }
 

@@ -41,7 +41,10 @@
 #include "io/input_files.hpp"
 #include "io/openfast_out.hpp"
 #include "io/output_file.hpp"
+#include "apps/load_case_report.hpp"
+#include "post/fatigue.hpp"
 #include "post/harmonic.hpp"
+#include "post/rainflow.hpp"
 #include "post/peaks.hpp"
 #include "post/statistics.hpp"
 #include "post/welch.hpp"
@@ -101,6 +104,39 @@ struct MemorySink : coupling::OutputSink {
   void row(const std::vector<double>& v) override { rows.push_back(v); }
   void flush() override {}
 };
+
+/// The DEL column of channel `name` for exponent m: `<ch>_del_m<m>_<unit>`.
+std::string del_metric(const std::string& name, double m, const std::string& unit) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", m);
+  return name + "_del_m" + b + "_" + unit;
+}
+
+/// The short-term DELs of the study's fatigue channels (rainflow ASTM E1049 with half cycles,
+/// DEL = (sum n S^m / N_eq)^(1/m), N_eq = f_eq T over the window: MLife's, as `fowtsim fatigue`),
+/// and T as `fatigue_duration_s`.
+void fatigue_metrics(const std::vector<double>& t, const MemorySink& out, const StudyDefinition& st, StageResult& r) {
+  post::TimeWindow w;
+  w.t_start_s = st.td_start_s;
+  const post::IndexRange ir = post::window_indices(t, w);
+  if (ir.size() < 2) throw InputError("fatigue: fewer than 2 samples after stages.time_domain.start");
+  const double duration = t[ir.last - 1] - t[ir.first];
+  const double n_eq = st.fatigue.f_eq_hz * duration;
+  std::vector<std::string> want = st.fatigue.channels;
+  if (want.empty())
+    for (std::size_t c = 1; c < out.channels.size(); ++c) want.push_back(out.channels[c].name);
+  std::vector<double> x(ir.size());
+  for (const std::string& ch : want) {
+    std::size_t c = 1;
+    while (c < out.channels.size() && out.channels[c].name != ch) ++c;
+    if (c == out.channels.size()) throw InputError("fatigue: channel '" + ch + "' is not an output of the run");
+    for (std::size_t i = 0; i < ir.size(); ++i) x[i] = out.rows[ir.first + i][c];
+    const std::vector<post::Cycle> cycles = post::rainflow(x);
+    for (double m : st.fatigue.m)
+      r.metrics.push_back({del_metric(ch, m, clean(out.channels[c].unit)), post::damage_equivalent_load(cycles, m, n_eq)});
+  }
+  r.metrics.push_back({"fatigue_duration_s", duration});
+}
 
 StageResult time_domain_stage(coupling::SystemDefinition sys, const StudyDefinition& st, const std::string& keep_out) {
   StageResult r;
@@ -178,6 +214,7 @@ StageResult time_domain_stage(coupling::SystemDefinition sys, const StudyDefinit
     }
   }
   if (regular) r.metrics.push_back({"fitted_periods", wave.periods});
+  if (st.fatigue.enabled) fatigue_metrics(t, out, st, r);
   return r;
 }
 
@@ -230,7 +267,7 @@ struct SweepArgs {
   std::string study_path;
   std::string out_override;  ///< -o: instead of the study's `output:`
   int threads = 0;           ///< --threads per process; 0: the study's `threads:`, else OpenMP's default
-  bool plot = false, hdf5 = false;
+  bool plot = false, hdf5 = false, list = false;
 };
 
 /// What the stages of every design share.
@@ -455,13 +492,43 @@ int use_threads(int threads, const StudyDefinition& st) {
 #endif
 }
 
+/// The fatigue settings in the time-domain stage's key ("" without `fatigue:`, so the keys of
+/// other studies are those they had).
+std::string fatigue_key(const StudyDefinition& st) {
+  if (!st.fatigue.enabled) return "";
+  std::string s = " fatigue m=";
+  for (double m : st.fatigue.m) s += num(m) + ";";
+  s += " ch=";
+  for (const auto& c : st.fatigue.channels) s += c + ";";
+  return s + " feq=" + num(st.fatigue.f_eq_hz);
+}
+
+/// `--list`: the designs and their overrides, without running them.
+void list_designs(const StudyDefinition& st) {
+  std::printf("design");
+  for (const auto& p : st.parameters) std::printf(",%s", clean(p.name).c_str());
+  std::printf(",overrides\n");
+  for (std::size_t i = 0; i < st.design_values.size(); ++i) {
+    std::printf("%zu", i + 1);
+    for (const auto& v : st.design_values[i]) std::printf(",%s", clean(v).c_str());
+    std::string o;
+    for (const auto& x : design_overrides(st, i)) o += (o.empty() ? "" : " ") + x;
+    std::printf(",\"%s\"\n", o.c_str());
+  }
+}
+
 int run_sweep(const SweepArgs& a) {
   const StudyDefinition st = read_study(a.study_path);  // `output: {hdf5: true}` checks that HDF5 is built in
+  if (a.list) {
+    list_designs(st);
+    return 0;
+  }
   const bool hdf5 = a.hdf5 || st.hdf5;
   const fs::path out = a.out_override.empty() ? fs::path(st.output_dir) : fs::path(a.out_override);
   const SweepContext c{st, out / "designs",
                        "td t_end=" + num(st.td_t_end_s) + " start=" + num(st.td_start_s) + " ch=" +
-                           [&] { std::string s; for (const auto& ch : st.td_channels) s += ch + ";"; return s; }(),
+                           [&] { std::string s; for (const auto& ch : st.td_channels) s += ch + ";"; return s; }() +
+                           fatigue_key(st),
                        [&] { std::string s; for (const auto& f : st.filters) s += f.text + ";"; return s; }()};
   io::require_output_dir(out.string(), "sweep");
   io::require_output_dir(c.dir.string(), "sweep");
@@ -503,6 +570,9 @@ int run_sweep(const SweepArgs& a) {
     write_summary_hdf5(h5.string(), st, summary);
     std::printf("-> %s\n", h5.string().c_str());
   }
+  if (st.has_load_cases) {  // fatigue.csv and extremes.csv, from the summary's rows alone
+    for (const std::string& f : write_load_case_report(out, st, summary)) std::printf("-> %s\n", f.c_str());
+  }
   if (n_failed > 0) std::fprintf(stderr, "fowtsim sweep: warning: %d design stage(s) failed (their rows say why)\n", n_failed);
   if (a.plot && st.parameters.size() <= 2) {
     const std::string png = (out / "summary.png").string();
@@ -527,6 +597,7 @@ Action add_sweep(CLI::App& cli) {
               "designs run at once in this process, one thread each (default: the study's `threads:`, else "
               "every core or OMP_NUM_THREADS); processes started by mpirun share the designs by rank");
   add_plot(*cmd, a->plot, "the summary into OUTPUT/summary.png (studies of one or two parameters)");
+  cmd->add_flag("--list", a->list, "print the designs (their columns and --set overrides) as CSV and stop, running none");
   cmd->add_flag("--hdf5", a->hdf5, "also OUTPUT/summary.h5, the same table for h5py/pandas (docs/sweep.md)");
   return [a] {
     if (a->hdf5 && !io::hdf5_available())

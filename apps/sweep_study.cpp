@@ -1,6 +1,8 @@
 #include "apps/sweep_study.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 
@@ -28,6 +30,38 @@ std::string scalar_text(const YAML::Node& n) {
   e << n;
   return e.c_str();
 }
+/// `fatigue: {m: [3, 4, 10], channels: [...], f_eq_hz: 1, sn: [{channel, m, s_ref, n_ref}]}` and
+/// `extremes: {channels: [...], gumbel: true, quantile: 0.5}`.
+void read_fatigue_and_extremes(const io::Node& top, StudyDefinition& s) {
+  if (auto f = top.optional_child("fatigue")) {
+    f->allow_only({"m", "channels", "f_eq_hz", "sn"});
+    s.fatigue.enabled = true;
+    s.fatigue.m = f->has("m") ? f->numbers("m") : std::vector<double>{3.0, 4.0, 10.0};
+    if (s.fatigue.m.empty()) f->error_at("m", "expected at least one Wöhler exponent");
+    for (double m : s.fatigue.m)
+      if (!(m > 0.0)) f->error_at("m", "every Wöhler exponent must be > 0");
+    s.fatigue.channels = f->texts("channels");
+    s.fatigue.f_eq_hz = f->positive("f_eq_hz", 1.0);
+    if (f->has("sn")) {
+      for (const io::Node& c : f->child("sn").sequence()) {
+        c.allow_only({"channel", "m", "s_ref", "n_ref"});
+        StudySnCurve sn{c.text("channel"), c.positive("m"), c.positive("s_ref"), c.positive("n_ref")};
+        if (std::find(s.fatigue.m.begin(), s.fatigue.m.end(), sn.m) == s.fatigue.m.end())
+          c.error_at("m", "must be one of fatigue.m (the DELs computed)");
+        s.fatigue.sn.push_back(sn);
+      }
+    }
+  }
+  if (auto e = top.optional_child("extremes")) {
+    e->allow_only({"channels", "gumbel", "quantile"});
+    if (!s.has_load_cases) e->error("extremes per DLC need `load_cases`");
+    s.extremes.channels = e->texts("channels");
+    s.extremes.gumbel = e->boolean("gumbel", false);
+    s.extremes.quantile = e->number("quantile", 0.5);
+    if (!(s.extremes.quantile > 0.0 && s.extremes.quantile < 1.0)) e->error_at("quantile", "expected a probability in (0, 1)");
+  }
+}
+
 }  // namespace
 
 StudyDefinition read_study(const std::string& path) {
@@ -45,7 +79,8 @@ StudyDefinition read_study(const std::string& path) {
   ErrorList errs;
   auto file = std::make_shared<const std::string>(path);
   io::Node top(root, "", file, &errs);
-  top.allow_only({"fowtsim_sweep", "title", "base", "parameters", "designs", "table", "stages", "output", "threads"});
+  top.allow_only({"fowtsim_sweep", "title", "base", "parameters", "designs", "table", "stages", "output", "threads",
+                  "load_cases", "fatigue", "extremes"});
   StudyDefinition s;
   s.path = path;
   s.text_hash = io::fnv1a_hex(ss.str());
@@ -53,7 +88,7 @@ StudyDefinition read_study(const std::string& path) {
   s.title = top.text("title", "");
   s.base_case = top.relative_to_file(top.text("base"));
   if (!s.base_case.empty() && !fs::exists(s.base_case)) top.error_at("base", "no case file '" + s.base_case + "'");
-  for (const io::Node& p : top.child("parameters").sequence()) {
+  for (const io::Node& p : top.has("load_cases") ? std::vector<io::Node>{} : top.child("parameters").sequence()) {
     p.allow_only({"name", "set", "values"});
     StudyParameter sp;
     sp.name = p.text("name");
@@ -76,7 +111,16 @@ StudyDefinition read_study(const std::string& path) {
     s.parameters.push_back(sp);
   }
   const std::string mode = top.choice("designs", {"grid", "table"}, "grid");
-  if (mode == "grid") {
+  if (auto lc = top.optional_child("load_cases")) {
+    // A DLC table: its designs and label columns instead of parameters (docs/load_cases.md).
+    for (const char* k : {"parameters", "designs", "table"})
+      if (top.has(k)) top.error_at(k, "not with `load_cases` (its table gives the designs)");
+    s.has_load_cases = true;
+    if (!lc->is_map()) lc->error("expected a mapping: turbine_class, turbulence_class, metocean, dlcs, ...");
+    else s.load_cases = expand_load_cases(*lc);
+    for (const auto& c : s.load_cases.columns) s.parameters.push_back(StudyParameter{c, {}, {}});
+    s.design_values = s.load_cases.rows;
+  } else if (mode == "grid") {
     if (top.has("table")) top.error_at("table", "only with `designs: table`");
     std::size_t n = 1;
     for (const auto& p : s.parameters) n *= std::max<std::size_t>(1, p.values.size());
@@ -110,7 +154,8 @@ StudyDefinition read_study(const std::string& path) {
       }
     }
   }
-  if (s.parameters.empty()) top.error_at("parameters", "needs at least one parameter");
+  if (s.parameters.empty() && !s.has_load_cases) top.error_at("parameters", "needs at least one parameter");
+  read_fatigue_and_extremes(top, s);
   if (auto st = top.optional_child("stages")) {
     st->allow_only({"linear", "time_domain"});
     s.linear = st->has("linear") || (st->raw()["linear"] && st->raw()["linear"].IsNull());
@@ -144,6 +189,18 @@ StudyDefinition read_study(const std::string& path) {
     }
   }
   if (!s.linear && !s.time_domain) top.error_at("stages", "missing: `linear: {}` and/or `time_domain: {...}`");
+  if ((s.fatigue.enabled || s.has_load_cases) && !s.time_domain)
+    top.error_at("stages", "`fatigue` and `load_cases` need a `time_domain` stage");
+  for (const auto* list : {&s.fatigue.channels, &s.extremes.channels})
+    for (const auto& c : *list)
+      if (!s.td_channels.empty() && std::find(s.td_channels.begin(), s.td_channels.end(), c) == s.td_channels.end())
+        top.error_at(list == &s.fatigue.channels ? "fatigue" : "extremes",
+                     "channel '" + c + "' is not one of stages.time_domain.channels");
+  for (const auto& sn : s.fatigue.sn) {
+    const auto& ch = s.fatigue.channels.empty() ? s.td_channels : s.fatigue.channels;
+    if (!ch.empty() && std::find(ch.begin(), ch.end(), sn.channel) == ch.end())
+      top.error_at("fatigue", "sn: channel '" + sn.channel + "' is not one of the fatigue channels");
+  }
   // Results go to `output` (relative to the study file) or, by default, to <study>_sweep in the
   // current folder (the CLI's -o overrides both); `output: {dir: DIR, hdf5: true}` also asks for
   // summary.h5.
@@ -174,6 +231,28 @@ StudyDefinition read_study(const std::string& path) {
                            "', which the base case does not take:\n" + msg);
       }
     }
+  // The first design of each DLC must load: a base case without the keys a DLC sets (a JONSWAP sea
+  // as environment.waves.0, a rotor with a controller, mooring lines) is an error before any run.
+  if (s.has_load_cases) {
+    std::set<std::string> checked;
+    for (std::size_t i = 0; i < s.design_values.size(); ++i)
+      if (checked.insert(s.design_values[i][0]).second) {
+        try {
+          // Keys and values checked; the turbulence (seconds per field) not generated: one second
+          // of a 3 x 3 grid instead.
+          std::vector<std::string> o = design_overrides(s, i);
+          o.push_back("simulation.t_end=1");
+          if (o.front().find("type: turbulent") != std::string::npos)
+            for (const char* k : {"wind.grid.ny=3", "wind.grid.nz=3", "wind.grid.dt_s=0.5", "wind.grid.duration_s=2"}) o.push_back(k);
+          io::load_case(s.base_case, o);
+        } catch (const InputError& e) {
+          throw InputError(path + ": load_cases: DLC " + s.design_values[i][0] + ": its first design does not load on the base case " +
+                           s.base_case + " (the DLC sets wind, environment.waves.0.hs/tp, simulation.seed" +
+                           (s.design_values[i][0] == "6.1" ? std::string(", rotor.controller") : s.design_values[i][0] == "2.1" ? ", rotor.shutdown" : s.design_values[i][0] == "line_failure" ? ", mooring.lines.K.break_time" : "") +
+                           "):\n" + e.what());
+        }
+      }
+  }
   if (s.design_values.empty()) throw InputError(path + ": the study has no designs");
   return s;
 }
@@ -182,6 +261,8 @@ std::vector<std::string> design_overrides(const StudyDefinition& s, std::size_t 
   std::vector<std::string> o;
   for (std::size_t j = 0; j < s.parameters.size(); ++j)
     for (const auto& k : s.parameters[j].keys) o.push_back(k + "=" + s.design_values[i][j]);
+  if (s.has_load_cases && i < s.load_cases.overrides.size())
+    o.insert(o.end(), s.load_cases.overrides[i].begin(), s.load_cases.overrides[i].end());
   return o;
 }
 

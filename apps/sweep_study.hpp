@@ -4,14 +4,37 @@
 #include <string>
 #include <vector>
 
+#include "apps/load_cases.hpp"
+
 namespace fowt::apps {
 
-/// One parameter: a name, the case keys it sets (key paths, `--set` syntax: sequence indices as
+/// One parameter: a name, the case keys it sets (none: a label column of a load-case table) (key paths, `--set` syntax: sequence indices as
 /// numbers, e.g. platform.hull.members.3.diameter), and its values (YAML text, usually numbers).
 struct StudyParameter {
   std::string name;
   std::vector<std::string> keys;
   std::vector<std::string> values;
+};
+
+/// `fatigue:` of a study: short-term DELs of the time-domain stage's channels (post/fatigue.hpp,
+/// MLife's conventions) and, with `load_cases`, the lifetime sums of OUTPUT/fatigue.csv.
+struct StudySnCurve {
+  std::string channel;
+  double m = 3.0, s_ref = 1.0, n_ref = 1e6;
+};
+struct StudyFatigue {
+  bool enabled = false;
+  std::vector<double> m;             ///< Wöhler exponents
+  std::vector<std::string> channels; ///< default: the time-domain stage's channels
+  double f_eq_hz = 1.0;              ///< N_eq = f_eq T of each record and of the lifetime
+  std::vector<StudySnCurve> sn;      ///< Miner damage of these channels
+};
+
+/// `extremes:` of a study with `load_cases`: OUTPUT/extremes.csv.
+struct StudyExtremes {
+  std::vector<std::string> channels;  ///< default: the fatigue channels, else the stage's
+  bool gumbel = false;
+  double quantile = 0.5;              ///< of the Gumbel fit
 };
 
 /// A filter on a linear-stage metric: "metric op value", op one of < <= > >=.
@@ -41,6 +64,12 @@ struct StudyDefinition {
   bool hdf5 = false;                  ///< `output: {hdf5: true}`: also OUTPUT/summary.h5
   int threads = 0;                    ///< 0: OpenMP's default (OMP_NUM_THREADS or the cores)
   std::string text_hash;              ///< FNV-1a of the study file's text
+  /// `load_cases:` (apps/load_cases.hpp): its label columns are parameters without keys, its
+  /// designs' overrides below.
+  bool has_load_cases = false;
+  LoadCaseTable load_cases;
+  StudyFatigue fatigue;
+  StudyExtremes extremes;
 };
 
 /// Reads and checks a study file (InputError with file, line, key path; all problems at once).

@@ -56,15 +56,20 @@ void write_summary_hdf5(const std::string& path, const StudyDefinition& st, cons
   for (const auto& d : sum.results)
     for (const auto& r : d) status.texts.push_back(r.status);
   for (std::size_t j = 0; j < st.parameters.size(); ++j) {
-    bool numbers = true;
-    for (const auto& v : st.design_values) numbers = numbers && is_number(v[j]);
+    // Numbers when every value given is one (a load-case table leaves some cells empty: NaN).
+    bool numbers = true, any = false;
+    for (const auto& v : st.design_values) {
+      numbers = numbers && (v[j].empty() || is_number(v[j]));
+      any = any || !v[j].empty();
+    }
+    numbers = numbers && any;
     Hdf5Column& c = add(st.parameters[j].name, numbers ? Hdf5Column::Kind::real : Hdf5Column::Kind::text);
     for (const auto& v : st.design_values)
       for (std::size_t s = 0; s < ns; ++s) {
-        if (numbers) c.reals.push_back(std::strtod(v[j].c_str(), nullptr));
+        if (numbers) c.reals.push_back(v[j].empty() ? NAN : std::strtod(v[j].c_str(), nullptr));
         else c.texts.push_back(v[j]);  // the YAML text (summary.csv writes its commas as ';')
       }
-    c.attributes.push_back(Hdf5Attribute{"set", st.parameters[j].keys, true});
+    c.attributes.push_back(Hdf5Attribute{"set", st.parameters[j].keys.empty() ? std::vector<std::string>{"load_cases"} : st.parameters[j].keys, true});
   }
   for (std::size_t m = 0; m < sum.metrics.size(); ++m) {
     Hdf5Column& c = add(sum.metrics[m], Hdf5Column::Kind::real);

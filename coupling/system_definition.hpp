@@ -20,6 +20,7 @@
 #include "aero/windage.hpp"
 #include "aero/wind_definition.hpp"
 #include "control/controller_definition.hpp"
+#include "control/shutdown_controller.hpp"
 #include "hydro/current_profile.hpp"
 #include "hydro/flooding.hpp"
 #include "hydro/drift_qtf.hpp"
@@ -86,6 +87,9 @@ struct RotorSetup {
   double initial_pitch_rad = 0.0;         ///< used unless `steady_start`
   /// Start at the steady operating point of the mean hub wind (rotor speed, pitch, torque).
   bool steady_start = true;
+  /// `rotor.shutdown`: the controller wrapped in a ShutdownController (a grid loss or a scheduled
+  /// stop: feather at a rate, torque off, IEC 61400-1 DLC 2.x / 5.1); none = never.
+  std::optional<control::ShutdownParams> shutdown;
 };
 
 struct SystemDefinition {

@@ -177,7 +177,7 @@ control::ControllerDefinition read_controller(const Node& c, int n_blades) {
 
 void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optional<structure::RnaInput>& rna) {
   n.allow_only({"blade", "airfoils", "n_blades", "hub_radius", "precone_deg", "shaft_tilt_deg", "apex", "air_density",
-                "bem", "tower_influence", "nacelle_drag", "drivetrain", "controller", "initial"});
+                "bem", "tower_influence", "nacelle_drag", "drivetrain", "controller", "initial", "shutdown"});
   coupling::RotorSetup rs;
   aero::RotorDefinition& def = rs.rotor;
   // Geometry defaults from the tower's RNA in ElastoDyn terms, when given there (one source).
@@ -242,6 +242,19 @@ void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optio
     if (c->text("type", "") == "parked" && c->boolean("brake", false) && rs.drivetrain.brake_torque_hss_Nm <= 0.0)
       c->error_at("brake", "a braked rotor needs the brake's torque: give drivetrain.brake_torque [N m, high-speed shaft] "
                            "(NREL 5 MW: 28116.2, ServoDyn HSSBrTqF)");
+  }
+  if (auto sd = n.optional_child("shutdown")) {  // a grid loss / scheduled stop (control/shutdown_controller.hpp)
+    sd->allow_only({"time", "overspeed_rpm", "pitch_rate_deg_s", "pitch_deg", "torque_rate", "brake_delay"});
+    control::ShutdownParams p;
+    p.shutdown_time_s = sd->non_negative("time", p.shutdown_time_s);
+    if (sd->has("overspeed_rpm")) p.overspeed_gen_speed_rads = sd->positive("overspeed_rpm") * kRpmToRads;
+    p.pitch_rate_rads = sd->positive("pitch_rate_deg_s", p.pitch_rate_rads * kRadToDeg) * kDegToRad;
+    p.feather_pitch_rad = sd->number("pitch_deg", p.feather_pitch_rad * kRadToDeg) * kDegToRad;
+    if (sd->has("torque_rate")) p.torque_rate_Nms = sd->positive("torque_rate");
+    if (sd->has("brake_delay")) p.brake_delay_s = sd->non_negative("brake_delay", 0.0);
+    if (!sd->has("time") && !sd->has("overspeed_rpm")) sd->error("expected `time` [s] and/or `overspeed_rpm` (the trigger)");
+    if (!n.has("controller")) sd->error("a shutdown wraps the rotor's controller: give `controller` too");
+    rs.shutdown = p;
   }
   if (auto i = n.optional_child("initial")) {
     i->allow_only({"rotor_speed_rpm", "pitch_deg", "steady"});

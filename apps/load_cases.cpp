@@ -1,0 +1,339 @@
+#include "apps/load_cases.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <set>
+
+#include "io/yaml_node.hpp"
+#include "post/wind_distribution.hpp"
+
+namespace fowt::apps {
+
+namespace {
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+std::string flow(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetSeqFormat(YAML::Flow);
+  e.SetMapFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
+/// FNV-1a 64 of `s`, folded to 31 bits: a seed that is exact in every column type (a float64 in
+/// summary.h5) and the same for the same DLC, wind bin and seed number whatever else the table holds.
+std::uint32_t seed_of(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return static_cast<std::uint32_t>((h ^ (h >> 31) ^ (h >> 62)) & 0x7fffffffULL);
+}
+
+/// The conditional sea of a scatter diagram: Hs and Tp against the hub-height wind, linear between
+/// the table's speeds.
+struct SeaTable {
+  std::vector<double> wind, hs, tp, hs_severe, tp_severe;
+  double hs_50 = NAN, tp_50 = NAN;
+};
+
+/// Linear interpolation of `y` over `x` at `v`; NaN outside [x0, xn] or for an empty table.
+double interp(const std::vector<double>& x, const std::vector<double>& y, double v) {
+  if (x.empty() || y.size() != x.size() || v < x.front() - 1e-9 || v > x.back() + 1e-9) return NAN;
+  if (x.size() == 1) return y[0];
+  std::size_t k = 1;
+  while (k + 1 < x.size() && x[k] < v) ++k;
+  const double a = (v - x[k - 1]) / (x[k] - x[k - 1]);
+  return y[k - 1] + std::clamp(a, 0.0, 1.0) * (y[k] - y[k - 1]);
+}
+
+SeaTable read_metocean(const io::Node& m) {
+  m.allow_only({"wind_mps", "hs_m", "tp_s", "hs_severe_m", "tp_severe_s", "hs_50yr_m", "tp_50yr_s"});
+  SeaTable s;
+  s.wind = m.numbers("wind_mps");
+  for (std::size_t i = 1; i < s.wind.size(); ++i)
+    if (!(s.wind[i] > s.wind[i - 1])) m.error_at("wind_mps", "the speeds must increase strictly");
+  auto column = [&](const char* key, std::vector<double>& v) {
+    if (!m.has(key)) return;
+    v = m.numbers(key);
+    if (v.size() != s.wind.size())
+      m.error_at(key, "expected " + std::to_string(s.wind.size()) + " values, one per entry of wind_mps");
+    for (double x : v)
+      if (!(x > 0.0)) m.error_at(key, "every value must be > 0");
+  };
+  column("hs_m", s.hs);
+  column("tp_s", s.tp);
+  column("hs_severe_m", s.hs_severe);
+  column("tp_severe_s", s.tp_severe);
+  if (m.has("hs_50yr_m")) s.hs_50 = m.positive("hs_50yr_m");
+  if (m.has("tp_50yr_s")) s.tp_50 = m.positive("tp_50yr_s");
+  return s;
+}
+
+/// `wind_mps: [4, 6, ...]` or `{from: 4, to: 24, step: 2}`.
+std::vector<double> read_speeds(const io::Node& d) {
+  std::vector<double> v;
+  if (!d.has("wind_mps")) return v;
+  if (d.raw()["wind_mps"].IsMap()) {
+    const io::Node r = d.child("wind_mps");
+    r.allow_only({"from", "to", "step"});
+    const double a = r.positive("from"), b = r.positive("to"), h = r.positive("step");
+    if (!(b >= a)) {
+      r.error_at("to", "must be >= from");
+      return v;
+    }
+    if (!(h > 0.0)) return v;
+    const long n = std::lround(std::floor((b - a) / h + 1e-9)) + 1;
+    if (n > 10000) {
+      r.error_at("step", "more than 10000 wind bins");
+      return v;
+    }
+    for (long i = 0; i < n; ++i) v.push_back(a + static_cast<double>(i) * h);
+    return v;
+  }
+  v = d.numbers("wind_mps");
+  if (v.empty()) d.error_at("wind_mps", "expected at least one wind speed [m/s]");
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!(v[i] > 0.0)) d.error_at("wind_mps", "every speed must be > 0 m/s, entry " + std::to_string(i) + " is " + num(v[i]));
+    if (i > 0 && !(v[i] > v[i - 1])) d.error_at("wind_mps", "the speeds must increase strictly (entry " + std::to_string(i) + ")");
+  }
+  return v;
+}
+
+double v_ref_of(const std::string& turbine_class) {
+  return turbine_class == "I" ? 50.0 : turbine_class == "II" ? 42.5 : turbine_class == "III" ? 37.5 : NAN;
+}
+
+}  // namespace
+
+LoadCaseTable expand_load_cases(const io::Node& n) {
+  n.allow_only({"turbine_class", "turbulence_class", "v_ave_mps", "hub_height_m", "cut_in_mps", "cut_out_mps",
+                "design_life_years", "availability", "wind", "metocean", "dlcs"});
+  LoadCaseTable t;
+  const std::string tclass = n.has("turbine_class") ? n.choice("turbine_class", {"I", "II", "III"}, "I") : "";
+  const std::string turb = n.has("turbulence_class") ? n.choice("turbulence_class", {"A", "B", "C"}, "B") : "";
+  // IEC 61400-1 ed. 3, 6.3.1.1: V_ave = 0.2 V_ref at hub height.
+  const double v_ave = n.has("v_ave_mps") ? n.positive("v_ave_mps") : tclass.empty() ? NAN : 0.2 * v_ref_of(tclass);
+  const double hub = n.has("hub_height_m") ? n.positive("hub_height_m") : NAN;
+  t.design_life_years = n.positive("design_life_years", 20.0);
+  t.availability = n.positive("availability", 1.0);
+  if (t.availability > 1.0) n.error_at("availability", "expected a fraction in (0, 1]");
+  YAML::Node wind_extra(YAML::NodeType::Map);
+  if (n.has("wind")) {
+    if (!n.raw()["wind"].IsMap()) n.error_at("wind", "expected a mapping of wind keys added to every design's turbulent wind (shear_exponent, grid, ...)");
+    else
+      for (const auto& kv : n.raw()["wind"]) {
+        const std::string k = kv.first.as<std::string>();
+        if (k == "type" || k == "speed_mps" || k == "seed" || k == "turbulence_model" || k == "turbulence_class")
+          n.error_at("wind", "'" + k + "' is set by each DLC; give the others only (shear_exponent, grid, profile, ...)");
+        else wind_extra[k] = kv.second;
+      }
+  }
+  SeaTable sea;
+  if (auto m = n.optional_child("metocean")) sea = read_metocean(*m);
+  const io::Node dl = n.child("dlcs");
+  if (!dl.is_sequence() || dl.raw().size() == 0) {
+    n.error_at("dlcs", "expected a list of load cases, e.g. [{dlc: \"1.2\", wind_mps: {from: 4, to: 24, step: 2}, seeds: 6}]");
+    return t;
+  }
+  bool any_yaw = false, any_event = false, any_line = false;
+  struct Row {
+    std::string dlc;
+    double wind = NAN, hs = NAN, tp = NAN, prob = NAN, yaw = NAN, event = NAN;
+    long seed = 0, line = 0;
+    std::uint32_t rng = 0;
+    std::vector<std::string> over;
+  };
+  std::vector<Row> rows;
+  std::set<std::string> ids;
+  for (const io::Node& d : dl.sequence()) {
+    d.allow_only({"dlc", "wind_mps", "seeds", "probability", "safety_factor", "hs_m", "tp_s", "wind_model",
+                  "yaw_misalignment_deg", "grid_loss_time_s", "line", "break_time_s"});
+    const std::string id = d.raw()["dlc"] && d.raw()["dlc"].IsScalar() ? d.raw()["dlc"].Scalar() : "";
+    static const std::vector<std::string> known{"1.2", "1.6", "2.1", "6.1", "line_failure"};
+    if (std::find(known.begin(), known.end(), id) == known.end()) {
+      d.error_at("dlc", (id.empty() ? std::string("missing") : "unknown DLC '" + id + "'") +
+                            ": expected one of 1.2 (NTM, fatigue), 1.6 (severe sea), 2.1 (grid loss), 6.1 (parked, 50-year), "
+                            "line_failure (write it in quotes: \"1.2\")");
+      continue;
+    }
+    if (!ids.insert(id).second) d.error_at("dlc", "DLC " + id + " is listed twice: give its bins in one entry");
+    LoadCaseDlc info;
+    info.id = id;
+    // Partial safety factors for loads, IEC 61400-1 ed. 3 table 3: normal 1.35, abnormal 1.1;
+    // DLC 1.2 is a fatigue case (F: 1.0 on its extremes unless given).
+    info.safety_factor = d.positive("safety_factor", id == "1.2" ? 1.0 : id == "line_failure" ? 1.1 : 1.35);
+    if (!d.has("seeds")) d.error_at("seeds", "missing: the number of turbulence/wave seeds per condition (e.g. 6)");
+    const long seeds = d.integer("seeds", 1, 1, 1000);
+    const std::string wind_model = d.choice("wind_model", {"turbulent", "steady"}, "turbulent");
+    if (wind_model == "steady" && id != "6.1") d.error_at("wind_model", "only DLC 6.1 takes a steady (EWM) wind");
+    if (turb.empty() && id != "6.1") n.error_at("turbulence_class", "missing: A, B or C (the NTM of DLC " + id + ")");
+    std::vector<double> speeds = read_speeds(d);
+    const double v_ref = v_ref_of(tclass);
+    if (id == "6.1") {
+      if (d.has("wind_mps")) d.error_at("wind_mps", "DLC 6.1 takes its speed from the turbine class (V_e50 = 1.4 V_ref at hub height)");
+      if (tclass.empty()) n.error_at("turbine_class", "missing: I, II or III (the EWM of DLC 6.1)");
+      speeds = {1.4 * (std::isfinite(v_ref) ? v_ref : 50.0)};
+      if (wind_model == "steady" && !std::isfinite(hub)) n.error_at("hub_height_m", "missing: the steady EWM's reference height [m]");
+    } else if (speeds.empty() && !d.has("wind_mps")) {
+      d.error_at("wind_mps", "missing: the wind bins' hub-height speeds, a list or {from, to, step} [m/s]");
+    }
+    // Probabilities of the bins (DLC 1.2's by default, from the Rayleigh distribution).
+    std::vector<double> prob(speeds.size(), NAN);
+    const bool has_prob = d.has("probability");
+    if (id == "1.2" || has_prob) {
+      info.fatigue = true;
+      const YAML::Node pn = d.raw()["probability"];
+      if (!has_prob || (pn.IsScalar() && pn.Scalar() == "rayleigh")) {
+        if (!std::isfinite(v_ave)) {
+          n.error_at("turbine_class", "missing: the Rayleigh bin probabilities of DLC " + id + " need V_ave (give turbine_class or v_ave_mps, or the probabilities per bin)");
+        } else if (!speeds.empty()) {
+          const double cut_in = n.positive("cut_in_mps", speeds.size() > 1 ? speeds[0] - 0.5 * (speeds[1] - speeds[0]) : speeds[0] - 1.0);
+          const double cut_out = n.positive("cut_out_mps", speeds.size() > 1 ? speeds.back() + 0.5 * (speeds.back() - speeds[speeds.size() - 2]) : speeds[0] + 1.0);
+          if (cut_in > speeds.front() || cut_out < speeds.back())
+            d.error_at("wind_mps", "the bins " + num(speeds.front()) + " .. " + num(speeds.back()) + " m/s must lie within cut_in_mps .. cut_out_mps (" +
+                                       num(cut_in) + " .. " + num(cut_out) + ")");
+          else {
+            const std::vector<double> e = post::bin_edges(speeds, cut_in, cut_out);
+            for (std::size_t i = 0; i < speeds.size(); ++i) prob[i] = post::rayleigh_bin_probability(e[i], e[i + 1], v_ave);
+          }
+        }
+      } else if (pn.IsSequence()) {
+        const std::vector<double> p = d.numbers("probability");
+        double sum = 0.0;
+        for (double x : p) {
+          if (!(x >= 0.0 && x <= 1.0)) d.error_at("probability", "every probability must be in [0, 1], got " + num(x));
+          sum += x;
+        }
+        if (p.size() != speeds.size())
+          d.error_at("probability", "expected " + std::to_string(speeds.size()) + " probabilities, one per wind bin, got " + std::to_string(p.size()));
+        else if (sum > 1.0 + 1e-6)
+          d.error_at("probability", "the bins' probabilities sum to " + num(sum) + ", more than 1");
+        else prob = p;
+      } else {
+        d.error_at("probability", "expected `rayleigh` or a list of one probability per wind bin");
+      }
+    }
+    const std::vector<double> yaws = d.has("yaw_misalignment_deg") ? d.numbers("yaw_misalignment_deg") : std::vector<double>{};
+    if (!yaws.empty() && id != "6.1") d.error_at("yaw_misalignment_deg", "only with DLC 6.1");
+    for (double y : yaws)
+      if (!(std::abs(y) <= 180.0)) d.error_at("yaw_misalignment_deg", "expected angles in [-180, 180] deg");
+    double event = NAN;
+    long line = 0;
+    if (id == "2.1") {
+      if (!d.has("grid_loss_time_s")) d.error_at("grid_loss_time_s", "missing: when the grid is lost [s]");
+      event = d.non_negative("grid_loss_time_s", 0.0);
+    } else if (d.has("grid_loss_time_s")) {
+      d.error_at("grid_loss_time_s", "only with DLC 2.1");
+    }
+    if (id == "line_failure") {
+      if (!d.has("line")) d.error_at("line", "missing: the mooring line that breaks (1 = the first of mooring.lines)");
+      line = d.integer("line", 1, 1, 1000);
+      if (!d.has("break_time_s")) d.error_at("break_time_s", "missing: when the line breaks [s]");
+      event = d.non_negative("break_time_s", 0.0);
+    } else {
+      for (const char* k : {"line", "break_time_s"})
+        if (d.has(k)) d.error_at(k, "only with dlc: line_failure");
+    }
+    const double hs_fixed = d.has("hs_m") ? d.positive("hs_m") : NAN, tp_fixed = d.has("tp_s") ? d.positive("tp_s") : NAN;
+    if (d.has("hs_m") != d.has("tp_s")) d.error(std::string("give hs_m and tp_s together (a fixed sea for every bin of DLC ") + id + ")");
+    t.dlcs.push_back(info);
+    any_yaw = any_yaw || !yaws.empty();
+    any_event = any_event || std::isfinite(event);
+    any_line = any_line || line > 0;
+    for (std::size_t b = 0; b < speeds.size(); ++b) {
+      const double v = speeds[b];
+      double hs = hs_fixed, tp = tp_fixed;
+      if (!std::isfinite(hs)) {
+        const bool severe = id == "1.6";
+        if (id == "6.1") {
+          hs = sea.hs_50;
+          tp = sea.tp_50;
+          if (!std::isfinite(hs) || !std::isfinite(tp)) {
+            d.error("DLC 6.1 needs the 50-year sea: metocean.hs_50yr_m and tp_50yr_s (or hs_m, tp_s here)");
+            break;
+          }
+        } else {
+          hs = interp(sea.wind, severe ? sea.hs_severe : sea.hs, v);
+          tp = interp(sea.wind, severe ? sea.tp_severe : sea.tp, v);
+          if (!std::isfinite(hs) || !std::isfinite(tp)) {
+            d.error_at("wind_mps", "no " + std::string(severe ? "severe " : "") + "sea at " + num(v) + " m/s: metocean." +
+                                       (severe ? "hs_severe_m/tp_severe_s" : "hs_m/tp_s") + " against metocean.wind_mps must cover the bins (or give hs_m, tp_s here)");
+            break;
+          }
+        }
+      }
+      const std::vector<double> ys = yaws.empty() ? std::vector<double>{0.0} : yaws;
+      for (double yaw : ys)
+        for (long k = 1; k <= seeds; ++k) {
+          Row r;
+          r.dlc = id;
+          r.wind = v;
+          r.hs = hs;
+          r.tp = tp;
+          r.prob = prob[b];
+          r.yaw = yaws.empty() ? NAN : yaw;
+          r.event = event;
+          r.line = line;
+          r.seed = k;
+          r.rng = seed_of("dlc " + id + " wind " + num(v) + " yaw " + num(yaw) + " seed " + std::to_string(k));
+          YAML::Node w(YAML::NodeType::Map);
+          if (id == "6.1" && wind_model == "steady") {
+            // The steady extreme wind model, IEC 61400-1 ed. 3 6.3.2.1: V_e50 (z/z_hub)^0.11.
+            w["type"] = "steady";
+            w["speed_mps"] = v;
+            w["reference_height_m"] = hub;
+            w["shear_exponent"] = 0.11;
+          } else {
+            w["type"] = "turbulent";
+            w["speed_mps"] = v;
+            if (id == "6.1") {
+              w["turbulence_model"] = "EWM50";
+              w["turbine_class"] = tclass.empty() ? std::string("I") : tclass;
+            } else {
+              w["turbulence_class"] = turb.empty() ? std::string("B") : turb;
+              w["turbulence_model"] = "NTM";
+            }
+            if (std::isfinite(hub)) w["reference_height_m"] = hub;
+            w["seed"] = r.rng;
+          }
+          for (const auto& kv : wind_extra)
+            if (!(id == "6.1" && wind_model == "steady" && kv.first.as<std::string>() == "grid")) w[kv.first] = kv.second;
+          if (id == "6.1") w["shear_exponent"] = 0.11;  // the EWM's profile (IEC 61400-1 ed. 3 6.3.2.1), steady or turbulent
+          if (std::isfinite(r.yaw)) w["direction_deg"] = yaw;
+          r.over = {"wind=" + flow(w), "environment.waves.0.hs=" + num(hs), "environment.waves.0.tp=" + num(tp),
+                    "simulation.seed=" + std::to_string(r.rng)};
+          if (id == "6.1") r.over.push_back("rotor.controller={type: parked, pitch_deg: 90}");
+          if (id == "2.1") r.over.push_back("rotor.shutdown={time: " + num(event) + "}");
+          if (id == "line_failure") r.over.push_back("mooring.lines." + std::to_string(line - 1) + ".break_time=" + num(event));
+          rows.push_back(r);
+        }
+    }
+  }
+  t.columns = {"dlc", "wind_mps", "hs_m", "tp_s", "seed", "probability"};
+  if (any_yaw) t.columns.push_back("yaw_deg");
+  if (any_event) t.columns.push_back("event_time_s");
+  if (any_line) t.columns.push_back("broken_line");
+  t.columns.push_back("rng_seed");
+  auto cell = [](double v) { return std::isfinite(v) ? num(v) : std::string(); };
+  for (const Row& r : rows) {
+    std::vector<std::string> c{r.dlc, cell(r.wind), cell(r.hs), cell(r.tp), std::to_string(r.seed), cell(r.prob)};
+    if (any_yaw) c.push_back(cell(r.yaw));
+    if (any_event) c.push_back(cell(r.event));
+    if (any_line) c.push_back(r.line > 0 ? std::to_string(r.line) : "");
+    c.push_back(std::to_string(r.rng));
+    t.rows.push_back(c);
+    t.overrides.push_back(r.over);
+  }
+  return t;
+}
+
+}  // namespace fowt::apps
