@@ -37,6 +37,7 @@
 #include "analysis/linear_screening.hpp"
 #include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
+#include "io/case_unbuilt.hpp"
 #include "io/hdf5_table.hpp"
 #include "io/input_files.hpp"
 #include "io/openfast_out.hpp"
@@ -294,12 +295,28 @@ struct DesignCase {
   coupling::SystemDefinition sys;
   std::string hash;   ///< of the case content, or of the error
   std::string error;  ///< "" when read
+  /// Its turbulent wind is not generated yet (the key needs none of it; a reused design never
+  /// pays for it): `system()` loads the case whole the first time a stage is computed.
+  bool wind_pending = false;
+  const StudyDefinition* st = nullptr;
+  std::size_t index = 0;
+  const coupling::SystemDefinition& system() {
+    if (wind_pending) {
+      sys = io::load_case(st->base_case, design_overrides(*st, index)).system;
+      wind_pending = false;
+    }
+    return sys;
+  }
 };
 
 DesignCase load_design(const StudyDefinition& st, std::size_t i) {
   DesignCase d;
+  d.st = &st;
+  d.index = i;
   try {
-    const io::LoadedCase lc = io::load_case(st.base_case, design_overrides(st, i));
+    io::UnbuiltCase u = io::load_case_unbuilt(st.base_case, design_overrides(st, i));
+    const io::LoadedCase& lc = u.loaded;
+    d.wind_pending = u.wind_pending;
     // The key of a design's results: its YAML (case and section files, with the study's values),
     // every data file it reads (an edited airfoil or tower file is a new design) and this build.
     d.hash = io::fnv1a_hex(lc.content_hash + "|files " + io::hash_files(lc.input_files) + "|fowtsim " FOWT_VERSION);
@@ -325,7 +342,7 @@ void finish_stage(const fs::path& p, const std::string& key, const StageResult& 
 }
 
 /// The linear stage of a design: its file if it has the key, else computed.
-StageResult design_linear(const SweepContext& c, const std::string& id, const DesignCase& d, StageCounts& n) {
+StageResult design_linear(const SweepContext& c, const std::string& id, DesignCase& d, StageCounts& n) {
   StageResult lin;
   const std::string key = io::fnv1a_hex(d.hash + "|linear");
   const fs::path p = c.dir / (id + "_linear.csv");
@@ -335,7 +352,7 @@ StageResult design_linear(const SweepContext& c, const std::string& id, const De
     const auto t1 = std::chrono::steady_clock::now();
     try {
       if (!d.error.empty()) throw InputError(d.error);
-      lin = linear_stage(d.sys);
+      lin = linear_stage(d.system());
     } catch (const Error& e) {
       lin = StageResult{};
       lin.status = std::string("failed: ") + e.what();
@@ -365,7 +382,7 @@ std::string filter_skip(const StudyDefinition& st, const StageResult& lin) {
 }
 
 /// The time-domain stage of a design (after its linear stage `lin`, "ok" without one).
-void design_time_domain(const SweepContext& c, const std::string& id, const DesignCase& d, const StageResult& lin,
+void design_time_domain(const SweepContext& c, const std::string& id, DesignCase& d, const StageResult& lin,
                         StageCounts& n) {
   const std::string key = io::fnv1a_hex(d.hash + "|" + c.stage_td + "|" + c.filter_text + "|" + lin.status);
   const fs::path p = c.dir / (id + "_time_domain.csv");
@@ -380,7 +397,7 @@ void design_time_domain(const SweepContext& c, const std::string& id, const Desi
     } else {
       try {
         if (!d.error.empty()) throw InputError(d.error);
-        td = time_domain_stage(d.sys, c.st, c.st.td_keep_outputs ? (c.dir / (id + ".out")).string() : std::string());
+        td = time_domain_stage(d.system(), c.st, c.st.td_keep_outputs ? (c.dir / (id + ".out")).string() : std::string());
       } catch (const Error& e) {
         td = StageResult{};
         td.status = std::string("failed: ") + e.what();
@@ -394,7 +411,7 @@ void design_time_domain(const SweepContext& c, const std::string& id, const Desi
 StageCounts run_design(const SweepContext& c, std::size_t i) {
   StageCounts n;
   const std::string id = design_id(i);
-  const DesignCase d = load_design(c.st, i);
+  DesignCase d = load_design(c.st, i);
   StageResult lin;
   if (c.st.linear) lin = design_linear(c, id, d, n);
   if (c.st.time_domain) design_time_domain(c, id, d, lin, n);
@@ -574,7 +591,12 @@ int run_sweep(const SweepArgs& a) {
     for (const std::string& f : write_load_case_report(out, st, summary)) std::printf("-> %s\n", f.c_str());
   }
   if (n_failed > 0) std::fprintf(stderr, "fowtsim sweep: warning: %d design stage(s) failed (their rows say why)\n", n_failed);
-  if (a.plot && st.parameters.size() <= 2) {
+  if (a.plot && st.has_load_cases && fs::exists(out / "fatigue.csv")) {  // DEL against wind speed
+    const std::string png = (out / "fatigue.png").string();
+    run_plot_script("sweep", {"fatigue", "--out", png, (out / "fatigue.csv").string()}, {out / "fatigue.csv"});
+    std::printf("-> %s\n", png.c_str());
+  }
+  if (a.plot && st.parameters.size() <= 2 && !st.has_load_cases) {
     const std::string png = (out / "summary.png").string();
     run_plot_script("sweep", {"sweep", "--out", png, sum.string()}, {sum});
     std::printf("-> %s\n", png.c_str());

@@ -135,6 +135,12 @@ std::string fatigue_table(const StudyDefinition& st, const SweepSummary& sum, co
   return o.str();
 }
 
+/// The partial safety factor makes an extreme more severe in its own direction: a maximum, and a
+/// negative minimum, times the factor; a positive minimum (a line's least tension) divided by it.
+double design_value(double characteristic, double factor, bool is_max) {
+  return is_max || characteristic < 0.0 ? characteristic * factor : characteristic / factor;
+}
+
 std::string extremes_table(const StudyDefinition& st, const SweepSummary& sum, const std::vector<Record>& all, int n_missing) {
   std::vector<std::string> want = st.extremes.channels;
   if (want.empty()) want = st.fatigue.channels;
@@ -145,7 +151,7 @@ std::string extremes_table(const StudyDefinition& st, const SweepSummary& sum, c
   if (st.extremes.gumbel)
     o << "; Gumbel by the method of moments (beta = s sqrt(6)/pi, mu = mean - 0.5772 beta) and its " << num(st.extremes.quantile)
       << " quantile as the characteristic value (the mean with one seed)";
-  o << "; design value = characteristic x partial safety factor; " << n_missing << " design(s) not ok left out\n";
+  o << "; design value = characteristic x partial safety factor (a positive minimum divided by it); " << n_missing << " design(s) not ok left out\n";
   o << "dlc,channel,unit,extreme,safety_factor,seeds,wind_mps,hs_m,tp_s,condition,mean,std,gumbel_mu,gumbel_beta,gumbel_value,characteristic,design_value\n";
   for (const auto& d : st.load_cases.dlcs) {
     std::vector<std::string> order;
@@ -197,7 +203,7 @@ std::string extremes_table(const StudyDefinition& st, const SweepSummary& sum, c
         o << d.id << "," << chs[c] << "," << cols[c].second << "," << ext << "," << num(d.safety_factor) << "," << gr.size() << ","
           << r0.label.at("wind_mps") << "," << r0.label.at("hs_m") << "," << r0.label.at("tp_s") << "," << cond << "," << num(best_mean) << ","
           << num(sd) << "," << (st.extremes.gumbel ? num(mu) : "") << "," << (st.extremes.gumbel ? num(beta) : "") << ","
-          << (st.extremes.gumbel ? num(gv) : "") << "," << num(ch) << "," << num(ch * d.safety_factor) << "\n";
+          << (st.extremes.gumbel ? num(gv) : "") << "," << num(ch) << "," << num(design_value(ch, d.safety_factor, is_max)) << "\n";
       }
     }
   }

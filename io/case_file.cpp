@@ -1,4 +1,5 @@
 #include "io/case_file.hpp"
+#include "io/case_unbuilt.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -29,16 +30,36 @@ std::string fnv1a_hex(const std::string& bytes) {
   return buf;
 }
 
-LoadedCase load_case(const std::string& path, const std::vector<std::string>& overrides) {
+namespace {
+LoadedCase load_text(const std::string& text, const std::string& name, const std::vector<std::string>& overrides,
+                     bool generate_wind, bool* wind_pending = nullptr);
+
+std::string read_case_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the case file");
   std::stringstream ss;
   ss << in.rdbuf();
-  LoadedCase c = load_case_text(ss.str(), path, overrides);
-  return c;
+  return ss.str();
+}
+}  // namespace
+
+LoadedCase load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  return load_text(read_case_file(path), path, overrides, true);
+}
+
+UnbuiltCase load_case_unbuilt(const std::string& path, const std::vector<std::string>& overrides) {
+  UnbuiltCase u;
+  u.loaded = load_text(read_case_file(path), path, overrides, false, &u.wind_pending);
+  return u;
 }
 
 LoadedCase load_case_text(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+  return load_text(text, name, overrides, true);
+}
+
+namespace {
+LoadedCase load_text(const std::string& text, const std::string& name, const std::vector<std::string>& overrides,
+                     bool generate_wind, bool* wind_pending) {
   const InputFileRecorder files;  // what the readers open below
   YAML::Node root;
   try {
@@ -169,7 +190,10 @@ LoadedCase load_case_text(const std::string& text, const std::string& name, cons
   if (auto l = section("linear", false)) read_linear(*l, sys);
   if (auto st = section("stability", false)) read_stability(*st, sys);
   sys.linear.fill_defaults();
-  if (wind) complete_wind(*wind, sys);  // type: turbulent: generated with the rotor's defaults
+  const bool turbulent = wind && wind->is_map() && wind->has("type") && wind->raw()["type"].IsScalar() &&
+                         wind->raw()["type"].Scalar() == "turbulent";
+  if (wind_pending) *wind_pending = turbulent && !generate_wind;
+  if (wind && generate_wind) complete_wind(*wind, sys);  // type: turbulent: generated with the rotor's defaults
   errs.throw_if_any();
   // Models validate what only they can check (geometry against the seabed, lines reaching their
   // anchors); their messages carry the key path, we add the file.
@@ -177,5 +201,6 @@ LoadedCase load_case_text(const std::string& text, const std::string& name, cons
   out.input_files = files.files();
   return out;
 }
+}  // namespace
 
 }  // namespace fowt::io

@@ -14,6 +14,10 @@
                                        (`fowtsim sweep --plot`: each metric against the first
                                         parameter, one curve per value of the second; with two
                                         numeric parameters also OUTPUT/summary_contours.png)
+    plot_post.py fatigue --out PNG OUTPUT/fatigue.csv
+                                       (`fowtsim sweep --plot` of a load-case study: each
+                                        channel's bin DEL against the hub-height wind, one curve
+                                        per Wöhler exponent, the lifetime DEL dashed)
     plot_post.py linear_rao --out PNG CASE_linear_rao.csv [TD_rao.csv]
                                        (`fowtsim linear` RAOs per DOF, one curve per heading;
                                         optionally a `fowtsim rao` table overlaid, dashed)
@@ -398,9 +402,38 @@ def plot_sweep_rao(c, out):
     save(fig, out)
 
 
+def plot_fatigue(a):
+    header, c = read_csv(a.input)
+    for need in ("kind", "channel", "unit", "m", "wind_mps", "del"):
+        if need not in c:
+            fail(f"{a.input}: no column {need} (not a load-case fatigue.csv)")
+    kind, ch, unit = list(c["kind"]), list(c["channel"]), list(c["unit"])
+    channels = list(dict.fromkeys(ch))
+    ms = sorted(set(float(x) for x in c["m"]))
+    fig, axes = plt.subplots(len(channels), 1, figsize=(7, 2.6 * len(channels)), squeeze=False)
+    for ax, name in zip(axes[:, 0], channels):
+        u = ""
+        for k, m in enumerate(ms):
+            rows = [i for i in range(len(kind)) if ch[i] == name and c["m"][i] == m]
+            b = [i for i in rows if kind[i] == "bin"]
+            if not b:
+                continue
+            u = unit[b[0]]
+            ax.plot(c["wind_mps"][b], c["del"][b], "o-", color=f"C{k}", label=f"m = {m:g}")
+            for i in rows:
+                if kind[i] == "lifetime":
+                    ax.axhline(c["del"][i], color=f"C{k}", ls="--", lw=0.8)
+        ax.set_ylabel(f"{name} DEL [{u}]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[-1, 0].set_xlabel("hub-height wind [m/s]")
+    fig.suptitle("short-term DEL per wind bin (1 Hz equivalent); lifetime DEL dashed", fontsize=9)
+    save(fig, a.out)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("mode", choices=["timeseries", "psd", "rao", "exceedance", "linear_rao", "rao_compare", "stability", "sweep"])
+    p.add_argument("mode", choices=["timeseries", "psd", "rao", "exceedance", "linear_rao", "rao_compare", "stability", "sweep", "fatigue"])
     p.add_argument("--out", required=True, help="PNG file to write")
     p.add_argument("--start", type=float, default=-math.inf)
     p.add_argument("--end", type=float, default=math.inf)
@@ -411,7 +444,8 @@ def main():
     if a.mode == "rao_compare" and a.channels:
         a.more = [a.channels] + a.more
     {"timeseries": plot_timeseries, "psd": plot_psd, "rao": plot_rao, "exceedance": plot_exceedance,
-     "linear_rao": plot_linear_rao, "rao_compare": plot_rao_compare, "stability": plot_stability, "sweep": plot_sweep}[a.mode](a)
+     "linear_rao": plot_linear_rao, "rao_compare": plot_rao_compare, "stability": plot_stability, "sweep": plot_sweep,
+     "fatigue": plot_fatigue}[a.mode](a)
 
 
 if __name__ == "__main__":
