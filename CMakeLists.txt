@@ -13,6 +13,16 @@ endif()
 option(FOWT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FOWT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FOWT_BUILD_BENCH "Build the benchmarks (bench/)" ON)
+# The libFuzzer harnesses of the readers (fuzz/, docs/fuzzing.md): clang only, with ASan + UBSan and
+# libFuzzer's coverage instrumentation on every library (`make fuzz-short` configures build-fuzz/).
+option(FOWT_FUZZ "Build the libFuzzer harnesses (fuzz/; clang, ASan + UBSan)" OFF)
+if(FOWT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "FOWT_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
+                      "-DCMAKE_C_COMPILER=clang (Debian package clang; `make fuzz` does)")
+endif()
+if(FOWT_FUZZ AND FOWT_SANITIZE)
+  message(FATAL_ERROR "FOWT_FUZZ includes the sanitizers: leave FOWT_SANITIZE off")
+endif()
 
 # The Python module (python/, docs/python.md), for the interpreter Python3_EXECUTABLE: Debian's
 # /usr/bin/python3 when there is one (its python3-numpy, python3-pytest), not whichever python3 is
@@ -22,7 +32,7 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the fowtsim module is built for and tested with")
 endif()
 set(FOWT_PYTHON_DEFAULT OFF)
-if(NOT FOWT_SANITIZE AND (NOT DEFINED FOWT_PYTHON OR FOWT_PYTHON))
+if(NOT FOWT_SANITIZE AND NOT FOWT_FUZZ AND (NOT DEFINED FOWT_PYTHON OR FOWT_PYTHON))
   find_package(Python3 COMPONENTS Interpreter Development NumPy QUIET)
   if(Python3_FOUND)
     find_package(pybind11 CONFIG QUIET)
@@ -33,7 +43,7 @@ if(NOT FOWT_SANITIZE AND (NOT DEFINED FOWT_PYTHON OR FOWT_PYTHON))
 endif()
 option(FOWT_PYTHON "Build the Python module fowtsim (python/; needs pybind11-dev, python3-dev, python3-numpy)"
        ${FOWT_PYTHON_DEFAULT})
-if(FOWT_PYTHON AND FOWT_SANITIZE)
+if(FOWT_PYTHON AND (FOWT_SANITIZE OR FOWT_FUZZ))
   message(FATAL_ERROR "FOWT_PYTHON and FOWT_SANITIZE: an ASan/UBSan module cannot be loaded into an "
                       "uninstrumented Python; configure the sanitizer build with -DFOWT_PYTHON=OFF")
 elseif(FOWT_PYTHON AND NOT (Python3_FOUND AND pybind11_FOUND))
@@ -42,7 +52,7 @@ elseif(FOWT_PYTHON AND NOT (Python3_FOUND AND pybind11_FOUND))
                       "(`make deps` as root does), or configure with -DFOWT_PYTHON=OFF")
 elseif(FOWT_PYTHON)
   message(STATUS "fowtsim: Python module: ON, for ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
-elseif(FOWT_SANITIZE)
+elseif(FOWT_SANITIZE OR FOWT_FUZZ)
   message(STATUS "fowtsim: Python module: OFF (sanitizer build)")
 else()
   message(STATUS "fowtsim: Python module: OFF (pybind11-dev, python3-dev and python3-numpy for "
@@ -106,6 +116,10 @@ if(FOWT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(FOWT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # The third-party reference data the tests, the benchmarks and some cases read (data/README.md: what
 # each file is, its source and licence). Inside the repository, not configurable: a clone with nothing
@@ -131,6 +145,9 @@ add_subdirectory(io)
 add_subdirectory(apps)
 if(FOWT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FOWT_BUILD_TESTS OR FOWT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # Precompiled headers: the standard library and Eigen headers nearly every file includes are parsed

@@ -2,22 +2,44 @@
 # Root on a fresh Debian 12: missing packages are installed with apt-get first.
 BUILD      ?= build
 BUILD_ASAN ?= build-asan
+BUILD_FUZZ ?= build-fuzz
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 DEBS = cmake g++ make pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev libgtest-dev libhdf5-dev libcli11-dev python3-matplotlib ninja-build \
        pybind11-dev python3-dev python3-numpy python3-pytest
 
-.PHONY: all deps build demo test test-asan bench install clean python
+# Fuzzing (docs/fuzzing.md): clang's libFuzzer, not needed by build or test.
+FUZZ_DEBS = clang libclang-rt-dev
+FUZZ_SECONDS ?= 300
+FUZZ_SHORT_SECONDS ?= 20
+FUZZ_TARGETS ?=
+
+.PHONY: all deps deps-fuzz build demo test test-asan fuzz-build fuzz fuzz-short bench install clean python
 
 all: build
 
+# As root, clang for `make fuzz` too (FUZZ_DEBS); without root a missing clang is only a note:
+# build and test do not need it.
 deps:
 	@missing=""; for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	optional=""; for p in $(FUZZ_DEBS); do dpkg -s $$p >/dev/null 2>&1 || optional="$$optional $$p"; done; \
+	if [ -n "$$optional" ] && [ "$$(id -u)" = "0" ]; then missing="$$missing$$optional"; \
+	elif [ -n "$$optional" ]; then echo "note: not installed:$$optional (only make fuzz needs them)"; fi; \
 	if [ -n "$$missing" ]; then \
 	  if [ "$$(id -u)" = "0" ]; then \
 	    echo "installing:$$missing"; apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
 	  else \
 	    echo "missing Debian packages:$$missing (run 'make deps' as root, or install them)"; exit 1; \
+	  fi; \
+	fi
+
+deps-fuzz: deps
+	@missing=""; for p in $(FUZZ_DEBS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = "0" ]; then \
+	    echo "installing:$$missing"; apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	  else \
+	    echo "missing Debian packages for fuzzing:$$missing (run 'make deps-fuzz' as root, or install them)"; exit 1; \
 	  fi; \
 	fi
 
@@ -46,6 +68,21 @@ test-asan: deps
 	cmake --build $(BUILD_ASAN) -j$(JOBS)
 	cd $(BUILD_ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 FOWT_SANITIZED=1 ctest --output-on-failure -j$(JOBS)
 
+# The readers' libFuzzer harnesses (fuzz/, docs/fuzzing.md): a third build folder, clang with ASan +
+# UBSan + coverage, only the libraries the harnesses link (no CLI, no tests). `make fuzz` runs each
+# reader FUZZ_SECONDS (FUZZ_TARGETS="case wamit_1" for some), `make fuzz-short` FUZZ_SHORT_SECONDS
+# from a dozen seeds each (CI, after test-asan). The corpora grow in $(BUILD_FUZZ)/fuzz/corpus/, what
+# is found goes to $(BUILD_FUZZ)/fuzz/artifacts/ (exit status 1).
+fuzz-build: deps-fuzz
+	cmake -S . -B $(BUILD_FUZZ) $$([ -f $(BUILD_FUZZ)/CMakeCache.txt ] || echo $(GENERATOR)) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DFOWT_FUZZ=ON -DFOWT_BUILD_TESTS=OFF -DFOWT_BUILD_BENCH=OFF -DFOWT_PYTHON=OFF $(CMAKE_ARGS)
+	cmake --build $(BUILD_FUZZ) -j$(JOBS) --target fuzzers
+
+fuzz: fuzz-build
+	fuzz/run.sh $(BUILD_FUZZ) $(FUZZ_SECONDS) $(JOBS) $(FUZZ_TARGETS)
+
+fuzz-short: fuzz-build
+	FUZZ_MAX_SEEDS=$${FUZZ_MAX_SEEDS:-12} fuzz/run.sh $(BUILD_FUZZ) $(FUZZ_SHORT_SECONDS) $(JOBS) $(FUZZ_TARGETS)
+
 # The CLI, libraries, headers, CMake package, pkg-config file, cases and data under PREFIX
 # (README "Install"; cmake/install.cmake).
 PREFIX ?= /usr/local
@@ -62,4 +99,4 @@ bench: build
 	$(BUILD)/bin/bench_platform
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN)
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ)

@@ -63,7 +63,9 @@ FlexibleTower FlexibleTower::create(const FlexibleTowerInput& in) {
   t.c_.resize(n);
   const MatX& M = b.mass();
   for (int j = 0; j < n; ++j) {
-    const auto [i, kind] = keep[static_cast<std::size_t>(j)];
+    // Not a structured binding: clang 14 (the fuzz build, docs/fuzzing.md) cannot capture one in the lambda below.
+    const auto i = keep[static_cast<std::size_t>(j)].first;
+    const auto kind = keep[static_cast<std::size_t>(j)].second;
     const int comp = kind == ModeKind::bending_x ? 0 : 1;
     VecX phi = r.shapes.col(i);
     const double top = phi(b.top_dof(comp));

@@ -13,7 +13,8 @@ set(allowed_coupling core ${physics} coupling)
 set(allowed_analysis core ${physics} coupling analysis)
 set(allowed_io core ${physics} coupling analysis post io)
 set(allowed_apps core ${physics} coupling analysis post io apps)
-set(folders core ${physics} post coupling analysis io apps)
+set(allowed_fuzz core ${physics} coupling analysis post io fuzz)  # the readers as fuzz targets
+set(folders core ${physics} post coupling analysis io apps fuzz)
 
 set(violations "")
 foreach(folder IN LISTS folders)

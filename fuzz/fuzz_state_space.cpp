@@ -1,0 +1,5 @@
+// libFuzzer harness: HydroDyn radiation state space .ss (read_state_space_radiation).
+// Build and run: make fuzz-short / make fuzz (docs/fuzzing.md); the reader call is in fuzz/targets.cpp.
+#include "fuzz/harness.hpp"
+
+FOWT_FUZZ_HARNESS(state_space)
