@@ -39,7 +39,7 @@ StudyDefinition read_study(const std::string& path) {
   try {
     root = YAML::Load(ss.str());
   } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + io::yaml_message(e));
   }
   if (!root.IsMap()) throw InputError(path + ": a study file is a YAML mapping (docs/sweep.md)");
   ErrorList errs;

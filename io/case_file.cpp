@@ -44,7 +44,7 @@ LoadedCase load_case_text(const std::string& text, const std::string& name, cons
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + yaml_message(e));
   }
   const std::vector<Override> ovr = parse_overrides(overrides);
   // Overrides of a section kept in its own file are applied when that file is read (below).
@@ -100,7 +100,7 @@ LoadedCase load_case_text(const std::string& text, const std::string& name, cons
     try {
       doc = YAML::Load(ss.str());
     } catch (const YAML::Exception& e) {
-      errs.add(sub.string() + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+      errs.add(sub.string() + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + yaml_message(e));
       return std::nullopt;
     }
     Node::KeyFiles here;

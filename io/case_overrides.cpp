@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/yaml_node.hpp"
 
 namespace fowt::io {
 
@@ -50,7 +51,7 @@ void apply_override(YAML::Node node, const Override& o, std::size_t from) {
   try {
     v = YAML::Load(o.value);
   } catch (const YAML::Exception& e) {
-    throw InputError("--set " + o.text + ": the value is not valid YAML: " + e.msg);
+    throw InputError("--set " + o.text + ": the value is not valid YAML: " + yaml_message(e));
   }
   const std::string& last = o.keys.back();
   if (cur.IsSequence()) {

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "io/case_overrides.hpp"
+#include "io/yaml_node.hpp"
 
 namespace fowt::io {
 namespace fs = std::filesystem;
@@ -16,7 +17,7 @@ YAML::Node parse(const std::string& text, const std::string& name) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + yaml_message(e));
   }
 }
 

@@ -3,7 +3,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <limits>
+#include <string>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -39,6 +42,17 @@ double f32(const unsigned char* p) {
   float v;
   std::memcpy(&v, &u, 4);
   return static_cast<double>(v);
+}
+
+/// True if `v` is finite in single precision (the field's velocities are stored as float).
+bool fits_float(double v) { return std::isfinite(v) && std::abs(v) <= std::numeric_limits<float>::max(); }
+
+/// A byte count of any size: a corrupt header's can exceed every integer type.
+std::string bytes_text(double n) {
+  if (n < 9.0e18) return std::to_string(static_cast<unsigned long long>(n));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", n);
+  return buf;
 }
 
 }  // namespace
@@ -93,9 +107,11 @@ TurbSimFile read_turbsim_bts(const std::string& path) {
   if (!std::isfinite(h.hub_speed_ms) || !std::isfinite(h.hub_height_m) || !std::isfinite(h.z_bottom_m))
     throw InputError(w + "hub speed, hub height or grid bottom is not finite");
   for (int c = 0; c < 3; ++c)
-    if (!(h.slope[c] != 0.0) || !std::isfinite(h.slope[c]) || !std::isfinite(h.offset[c]))
+    if (!(h.slope[c] != 0.0) || !std::isfinite(h.slope[c]) || !std::isfinite(h.offset[c]) ||
+        !fits_float((32767.0 + std::abs(h.offset[c])) / std::abs(h.slope[c])))
       throw InputError(w + "scaling of component " + std::to_string(c + 1) +
-                       ": slope must be finite and non-zero, offset finite");
+                       ": slope must be finite and non-zero, offset finite, and the speeds they give finite in "
+                       "single precision");
   if (n_char < 0) throw InputError(w + "description length " + std::to_string(n_char) + ", expected >= 0");
   h.header_bytes = kFixedHeader + static_cast<std::size_t>(n_char);
 
@@ -105,7 +121,7 @@ TurbSimFile read_turbsim_bts(const std::string& path) {
   if (expected_d != static_cast<double>(size)) {
     const bool shorter = expected_d > static_cast<double>(size);
     throw InputError(w + (shorter ? "truncated: " : "longer than its header says: ") + std::to_string(size) +
-                     " bytes, expected " + std::to_string(static_cast<unsigned long long>(expected_d)) + " (" +
+                     " bytes, expected " + bytes_text(expected_d) + " (" +
                      std::to_string(h.header_bytes) + " of header + " + std::to_string(h.nt) + " steps x (" +
                      std::to_string(h.nz) + " x " + std::to_string(h.ny) + " grid + " + std::to_string(h.n_tower) +
                      " tower points) x 3 components x 2 bytes)");

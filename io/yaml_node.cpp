@@ -1,4 +1,6 @@
 #include "io/yaml_node.hpp"
+
+#include <yaml-cpp/depthguard.h>
 #include "core/format.hpp"
 
 #include <filesystem>
@@ -10,6 +12,13 @@
 #include <sstream>
 
 namespace fowt::io {
+
+std::string yaml_message(const YAML::Exception& e) {
+  if (const auto* deep = dynamic_cast<const YAML::DeepRecursion*>(&e))
+    return "nested " + std::to_string(deep->depth()) +
+           " levels deep, past the YAML reader's limit (flow brackets [ { or indented blocks opened and not closed?)";
+  return e.msg;
+}
 
 const std::shared_ptr<const std::string>& Node::file_for(const std::string& key) const {
   if (key_files_)

@@ -96,4 +96,8 @@ class Node {
 
 using fowt::closest;  // "did you mean": core/suggest.hpp
 
+/// What a YAML::Exception says, for "FILE:LINE: not valid YAML: ...". yaml-cpp's message for a
+/// document nested deeper than its limit is "bad file" (yaml-cpp 0.7, DeepRecursion): said plainly.
+std::string yaml_message(const YAML::Exception& e);
+
 }  // namespace fowt::io
