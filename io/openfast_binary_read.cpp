@@ -95,7 +95,9 @@ OutTable parse_openfast_binary(const std::string& path, const std::vector<unsign
   }
   std::size_t at = c.pos();
   const std::int32_t nchan = c.take<std::int32_t>("the number of channels NumOutChans (int32)");
-  if (nchan < 0) c.fail_at(at, "NumOutChans " + std::to_string(nchan) + "; expected a count >= 0");
+  // At least one channel: with none, the rows (their times implied by TimeOut1 and TimeIncrement)
+  // would need no bytes, and any NT would pass the size check below (the fuzzer's out-of-memory).
+  if (nchan < 1) c.fail_at(at, "NumOutChans " + std::to_string(nchan) + "; expected a count of channels >= 1");
   at = c.pos();
   const std::int32_t nt = c.take<std::int32_t>("the number of rows NT (int32)");
   if (nt < 0) c.fail_at(at, "NT " + std::to_string(nt) + "; expected a count of rows >= 0");

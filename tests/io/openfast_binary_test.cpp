@@ -288,11 +288,12 @@ TEST(OpenFastBinary, TruncatedFilesNameTheByteOffsetAndWhatWasExpected) {
     EXPECT_EQ(e.rfind("bad.outb: ", 0), 0u) << e;
     EXPECT_NE(e.find(c.expect), std::string::npos) << "cut at " << c.at << ": " << e;
   }
-  // A cut inside the description's length field itself (the counts of a file with no channels).
+  // A cut inside the description's length field itself (the counts of a file with one channel and
+  // no rows: 4 bytes of LenDesc, 2 x 2 names and units of 10 bytes).
   Bytes z;
-  z.put<std::int16_t>(3).put<std::int32_t>(0).put<std::int32_t>(0).put(0.0).put(0.1);
+  z.put<std::int16_t>(3).put<std::int32_t>(1).put<std::int32_t>(0).put(0.0).put(0.1);
   z.b.push_back(0);
-  EXPECT_NE(parse_error(z.b).find("need 24 bytes from here"), std::string::npos) << parse_error(z.b);
+  EXPECT_NE(parse_error(z.b).find("need 44 bytes from here"), std::string::npos) << parse_error(z.b);
   // A genuine file cut in half, through the file reader: the path named.
   std::ifstream in(baseline("5MW_OC4Semi_Linear"), std::ios::binary);
   std::vector<unsigned char> rt((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -317,7 +318,10 @@ TEST(OpenFastBinary, WrongFileIdsAndAbsurdCountsAreInputErrorsWithTheOffset) {
   };
   EXPECT_NE(with(0, std::int16_t{7}).find("byte 0: FileID 7; expected 1, 2, 3 or 4"), std::string::npos);
   EXPECT_NE(with(0, std::int16_t{0}).find("byte 0: FileID 0"), std::string::npos);
-  EXPECT_NE(with(2, std::int32_t{-3}).find("byte 2: NumOutChans -3; expected a count >= 0"), std::string::npos);
+  EXPECT_NE(with(2, std::int32_t{-3}).find("byte 2: NumOutChans -3; expected a count of channels >= 1"), std::string::npos);
+  // No channel: its rows would need no bytes, so any NT would pass the size check (the fuzzer's
+  // out-of-memory, tests/fuzz_regressions/out/no_channel_many_rows.outb: NT 1.4e9 rows of time).
+  EXPECT_NE(with(2, std::int32_t{0}).find("byte 2: NumOutChans 0; expected a count of channels >= 1"), std::string::npos);
   EXPECT_NE(with(6, std::int32_t{-1}).find("byte 6: NT -1"), std::string::npos);
   // Counts no file of this size can hold: refused before anything is allocated for them.
   EXPECT_NE(with(2, std::int32_t{2147483647}).find("byte 26: NumOutChans 2147483647 and NT 3 need"), std::string::npos);
@@ -337,7 +341,7 @@ TEST(OpenFastBinary, WrongFileIdsAndAbsurdCountsAreInputErrorsWithTheOffset) {
   EXPECT_NE(parse_error(f.b).find("byte 2: ChanLen -2"), std::string::npos) << parse_error(f.b);
   // FileID 2 with a time step that does not advance.
   Bytes g;
-  g.put<std::int16_t>(2).put<std::int32_t>(0).put<std::int32_t>(5).put(0.0).put(0.0);
+  g.put<std::int16_t>(2).put<std::int32_t>(1).put<std::int32_t>(5).put(0.0).put(0.0);
   EXPECT_NE(parse_error(g.b).find("byte 10: TimeOut1 0, TimeIncrement 0; expected finite numbers, the time step > 0"),
             std::string::npos)
       << parse_error(g.b);
