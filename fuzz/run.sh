@@ -59,6 +59,7 @@ run_one() {
   local t=$1 bin="$build/bin/fuzz_$1"
   local corpus="$out/corpus/$t" seeds="$out/seeds/$t" art="$out/artifacts/$t/" log="$out/logs/$t.log"
   mkdir -p "$corpus" "$seeds" "$art" "$out/logs"
+  touch "$log.start"  # this run's findings are the artifacts newer than it (earlier runs' stay for the user)
   rm -f "$seeds"/*
   local f n=0
   while IFS= read -r f; do
@@ -79,7 +80,7 @@ run_one() {
   local rc=$?
   local execs found
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  found=$(find "$art" -type f | wc -l)
+  found=$(find "$art" -type f -newer "$log.start" | wc -l)
   printf '%-24s %10s executions  %3s findings  (exit %s, %s)\n' "$t" "${execs:-?}" "$found" "$rc" "$log"
 }
 export -f run_one seed_files spread
