@@ -13,11 +13,6 @@ namespace fowt::io::deck {
 
 namespace {
 
-std::string lower(std::string s) {
-  for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return s;
-}
-
 /// A table after the line of `key` (its count): header names, units, then the rows.
 struct Table {
   const DeckFile* f = nullptr;

@@ -27,6 +27,18 @@ std::string numc(double x) {
   return buf;
 }
 
+std::string lower(std::string s) {
+  for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
+double row_number(const DeckFile& f, const std::pair<int, std::vector<std::string>>& row, std::size_t col, const char* what) {
+  double v = 0;
+  if (col >= row.second.size() || !openfast_text::parse_double(row.second[col], v))
+    f.fail(row.first, what, "expected a finite number" + (col < row.second.size() ? ", got '" + row.second[col] + "'" : std::string(", the row is short")));
+  return v;
+}
+
 std::string src(const DeckValue& v) { return "  # " + v.where(); }
 std::string src(const DeckFile& f, int line, const std::string& what) {
   return "  # " + f.name() + ":" + std::to_string(line) + " " + what;

@@ -11,18 +11,6 @@ namespace fowt::io::deck {
 
 namespace {
 
-std::string lower(std::string s) {
-  for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return s;
-}
-
-double number(const DeckFile& f, const std::pair<int, std::vector<std::string>>& row, std::size_t col, const char* what) {
-  double v = 0;
-  if (col >= row.second.size() || !openfast_text::parse_double(row.second[col], v))
-    f.fail(row.first, what, "expected a finite number" + (col < row.second.size() ? ", got '" + row.second[col] + "'" : std::string(", the row is short")));
-  return v;
-}
-
 struct Node {
   std::string type;  // fix, vessel, connect
   double x, y, z;
@@ -41,7 +29,7 @@ void map_map(const DeckFile& fst, const DeckFile& mp, Context& c) {
   std::map<std::string, double> friction;
   for (const auto& r : types) {
     if (r.second.size() < 9) mp.fail(r.first, "LINE DICTIONARY", "expected LineType Diam MassDenInAir EA CB CIntDamp Ca Cdn Cdt");
-    const double d = number(mp, r, 1, "Diam"), m = number(mp, r, 2, "MassDenInAir"), ea = number(mp, r, 3, "EA"), cb = number(mp, r, 4, "CB");
+    const double d = row_number(mp, r, 1, "Diam"), m = row_number(mp, r, 2, "MassDenInAir"), ea = row_number(mp, r, 3, "EA"), cb = row_number(mp, r, 4, "CB");
     if (!(d > 0)) mp.fail(r.first, "Diam", "expected > 0 m");
     if (!(m > 0)) mp.fail(r.first, "MassDenInAir", "expected > 0 kg/m");
     if (!(ea > 0)) mp.fail(r.first, "EA", "expected > 0 N");
@@ -60,11 +48,11 @@ void map_map(const DeckFile& fst, const DeckFile& mp, Context& c) {
     if (type != "fix" && type != "vessel" && type != "connect") mp.fail(r.first, "Type", "expected fix, vessel or connect, got '" + r.second[1] + "'");
     double z = 0;
     if (lower(r.second[4]) == "depth") z = -depth;
-    else z = number(mp, r, 4, "Z");
-    const double nm = number(mp, r, 5, "M"), nb = number(mp, r, 6, "B");
+    else z = row_number(mp, r, 4, "Z");
+    const double nm = row_number(mp, r, 5, "M"), nb = row_number(mp, r, 6, "B");
     if (nm != 0.0 || nb != 0.0) c.refuse(DeckValue{{r.second[5]}, mp.name(), "M/B", r.first}, "clump masses and buoys on MAP nodes are not mapped yet");
     if (nodes.count(r.second[0])) mp.fail(r.first, "Node", "node " + r.second[0] + " given twice");
-    nodes[r.second[0]] = Node{type, number(mp, r, 2, "X"), number(mp, r, 3, "Y"), z, r.first};
+    nodes[r.second[0]] = Node{type, row_number(mp, r, 2, "X"), row_number(mp, r, 3, "Y"), z, r.first};
   }
 
   // Solver options: `repeat A1 A2 ...` copies every line turned by each angle [deg] about z; the
@@ -80,10 +68,10 @@ void map_map(const DeckFile& fst, const DeckFile& mp, Context& c) {
     const std::string o = lower(r.second[0]);
     if (o == "repeat") {
       repeat_line = r.first;
-      for (std::size_t i = 1; i < r.second.size(); ++i) repeat.push_back(number(mp, r, i, "repeat"));
+      for (std::size_t i = 1; i < r.second.size(); ++i) repeat.push_back(row_number(mp, r, i, "repeat"));
     } else if (o == "ref_position") {
       for (std::size_t i = 1; i < r.second.size(); ++i)
-        if (number(mp, r, i, "ref_position") != 0.0) c.refuse(DeckValue{{r.second[i]}, mp.name(), "ref_position", r.first}, "a MAP reference position off the origin is not mapped yet");
+        if (row_number(mp, r, i, "ref_position") != 0.0) c.refuse(DeckValue{{r.second[i]}, mp.name(), "ref_position", r.first}, "a MAP reference position off the origin is not mapped yet");
     } else if (o == "lm_model") {
       c.refuse(DeckValue{{r.second[0]}, mp.name(), "lm_model", r.first}, "MAP's lumped-mass option is not mapped (use MoorDyn's deck for lumped-mass lines)");
     } else if (!solver_only.count(o)) {
@@ -112,7 +100,7 @@ void map_map(const DeckFile& fst, const DeckFile& mp, Context& c) {
       c.refuse(DeckValue{{r.second[0]}, mp.name(), "line", r.first}, "only lines from a fix node to a Vessel node are mapped (no connect nodes yet)");
       continue;
     }
-    const double len = number(mp, r, 2, "UnstrLen");
+    const double len = row_number(mp, r, 2, "UnstrLen");
     if (!(len > 0)) mp.fail(r.first, "UnstrLen", "expected > 0 m");
     base.push_back({r.second[1], a.x, a.y, a.z, f.x, f.y, f.z, len, r.first, r.second[0]});
   }

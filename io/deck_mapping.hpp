@@ -17,6 +17,12 @@ std::string num(double x);
 /// A value computed from the deck's decimals (94.4 / 100, 87.6 - 10): 15 significant digits, so
 /// that 0.9440000000000001 is written 0.944, as the deck's author meant.
 std::string numc(double x);
+/// `s` in lower case (ASCII): OpenFAST's key words and switches are case-insensitive.
+std::string lower(std::string s);
+/// Column `col` of a table row (line, tokens) of `f` as a finite number; InputError at the row's
+/// line naming `what` otherwise (a short row, or not a number).
+double row_number(const DeckFile& f, const std::pair<int, std::vector<std::string>>& row, std::size_t col, const char* what);
+
 /// " # FILE:LINE KEY" for the comment beside a key.
 std::string src(const DeckValue& v);
 std::string src(const DeckFile& f, int line, const std::string& what);

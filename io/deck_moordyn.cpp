@@ -8,18 +8,6 @@ namespace fowt::io::deck {
 
 namespace {
 
-std::string lower(std::string s) {
-  for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return s;
-}
-
-double number(const DeckFile& md, const std::pair<int, std::vector<std::string>>& row, std::size_t col, const char* what) {
-  double v = 0;
-  if (col >= row.second.size() || !openfast_text::parse_double(row.second[col], v))
-    md.fail(row.first, what, "expected a finite number" + (col < row.second.size() ? ", got '" + row.second[col] + "'" : std::string(", the row is short")));
-  return v;
-}
-
 bool has_section(const DeckFile& md, const std::string& title) {
   for (const std::string& l : md.lines())
     if (l.rfind("--", 0) == 0 && lower(l).find(lower(title)) != std::string::npos) return true;
@@ -47,8 +35,8 @@ void map_moordyn(const DeckFile& fst, const DeckFile& md, Context& c) {
   for (std::size_t i = 0; i < types.size(); ++i) {
     const auto& r = types[i];
     if (r.second.size() < 10) md.fail(r.first, "LINE TYPES", "expected Name Diam MassDen EA BA/-zeta EI Cd Ca CdAx CaAx");
-    const double d = number(md, r, 1, "Diam"), m = number(md, r, 2, "MassDen"), ea = number(md, r, 3, "EA"), ba = number(md, r, 4, "BA/-zeta"),
-                 ei = number(md, r, 5, "EI");
+    const double d = row_number(md, r, 1, "Diam"), m = row_number(md, r, 2, "MassDen"), ea = row_number(md, r, 3, "EA"), ba = row_number(md, r, 4, "BA/-zeta"),
+                 ei = row_number(md, r, 5, "EI");
     if (!(d > 0)) md.fail(r.first, "Diam", "expected > 0 m");
     if (!(ea > 0)) md.fail(r.first, "EA", "expected > 0 N");
     if (ei != 0.0) c.refuse(DeckValue{{r.second[5]}, md.name(), "EI", r.first}, "bending stiffness is not supported");
@@ -56,16 +44,16 @@ void map_moordyn(const DeckFile& fst, const DeckFile& md, Context& c) {
     else if (ba != zeta) c.refuse(DeckValue{{r.second[4]}, md.name(), "BA/-zeta", r.first}, "fowtsim has one internal damping for all line types");
     type_line[r.second[0]] = r.first;
     M("    - {name: " + r.second[0] + ", diameter: " + num(d) + ", mass_per_length: " + num(m) + ", ea: " + num(ea) + ", cd: " +
-      num(number(md, r, 6, "Cd")) + ", ca: " + num(number(md, r, 7, "Ca")) + ", cd_axial: " + num(number(md, r, 8, "CdAx")) +
-      ", ca_axial: " + num(number(md, r, 9, "CaAx")) + "}" + src(md, r.first, "line type " + r.second[0]));
+      num(row_number(md, r, 6, "Cd")) + ", ca: " + num(row_number(md, r, 7, "Ca")) + ", cd_axial: " + num(row_number(md, r, 8, "CdAx")) +
+      ", ca_axial: " + num(row_number(md, r, 9, "CaAx")) + "}" + src(md, r.first, "line type " + r.second[0]));
   }
   M("  internal_damping: " + num(zeta) + src(md, types.front().first, "BA/-zeta"));
   const std::string ptitle = has_section(md, "POINTS") ? "POINTS" : "CONNECTION PROPERTIES";
   std::map<std::string, Point> pts;
   for (const auto& r : md.section(ptitle, 2)) {
     if (r.second.size() < 5) md.fail(r.first, ptitle, "expected ID Attachment X Y Z M V ...");
-    Point p{lower(r.second[1]), number(md, r, 2, "X"), number(md, r, 3, "Y"), number(md, r, 4, "Z"), r.first};
-    if (r.second.size() >= 7 && (number(md, r, 5, "M") != 0.0 || number(md, r, 6, "V") != 0.0))
+    Point p{lower(r.second[1]), row_number(md, r, 2, "X"), row_number(md, r, 3, "Y"), row_number(md, r, 4, "Z"), r.first};
+    if (r.second.size() >= 7 && (row_number(md, r, 5, "M") != 0.0 || row_number(md, r, 6, "V") != 0.0))
       c.refuse(DeckValue{{r.second[5]}, md.name(), "M/V", r.first}, "point masses and volumes on a line's end are not supported");
     pts[r.second[0]] = p;
   }
@@ -93,9 +81,9 @@ void map_moordyn(const DeckFile& fst, const DeckFile& md, Context& c) {
       c.refuse(DeckValue{{r.second[0]}, md.name(), "line", r.first}, "only lines from a Fixed point to a Vessel point are supported (no free points yet)");
       continue;
     }
-    const double len = number(md, r, 4, "UnstrLen");
+    const double len = row_number(md, r, 4, "UnstrLen");
     if (!(len > 0)) md.fail(r.first, "UnstrLen", "expected > 0 m");
-    double segs = number(md, r, 5, "NumSegs");
+    double segs = row_number(md, r, 5, "NumSegs");
     if (segs < 1 || segs != static_cast<long>(segs)) md.fail(r.first, "NumSegs", "expected a whole number >= 1");
     if (nseg < 0) nseg = static_cast<long>(segs);
     else if (nseg != static_cast<long>(segs)) same = false;
