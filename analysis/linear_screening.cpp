@@ -1,24 +1,19 @@
 #include "analysis/linear_screening.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "core/rotation.hpp"
+#include "analysis/calm_equilibrium.hpp"
 #include "analysis/linear_modes.hpp"
 
 namespace fowt::analysis {
 
 LinearSetup linear_setup(SystemDefinition sys) {
-  // The equilibrium in calm water with the mean wind and current; no time-domain sea needed.
-  sys.waves.clear();
-  sys.sim.initial_displacement.setZero();
-  sys.sim.initial_velocity.setZero();
-  sys.sim.initial_tower_fa_m = sys.sim.initial_tower_ss_m = 0.0;
-  sys.sim.equilibrium = true;
-  sys.sim.t_end_s = sys.sim.dt_s;
-  sys.sim.ramp = Ramp{};
+  CalmEquilibrium e = calm_equilibrium(std::move(sys));
   LinearSetup s;
-  s.sim = std::make_unique<Simulation>(sys);
-  s.state = s.sim->initial_state();
+  s.sim = std::move(e.sim);
+  s.state = e.state;
   s.model = linearise_system(s.sim->platform(), s.state.q, s.state.v);
   return s;
 }

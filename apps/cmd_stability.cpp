@@ -17,8 +17,7 @@
 #include "core/error.hpp"
 #include "core/rotation.hpp"
 #include "analysis/stability.hpp"
-#include "analysis/stability_wind.hpp"
-#include "coupling/assembly.hpp"
+#include "analysis/stability_report.hpp"
 #include "io/case_file.hpp"
 #include "io/output_file.hpp"
 
@@ -47,13 +46,7 @@ int run_stability(const StabilityArgs& a) {
   const std::string& out_dir = a.out_dir;
   const io::LoadedCase lc = io::load_case(case_path, a.overrides);
   const coupling::SystemDefinition& sys = lc.system;
-  if (sys.hull.members.empty()) throw InputError("stability: " + case_path + " has no hull (a fixed-base case)");
-  if (sys.hull.potential_flow)
-    throw InputError("stability: " + case_path + " has a potential-flow hull (platform.hull.model: potential_flow): "
-                     "the righting arms at large angles need the hull's geometry, and its members carry drag only; "
-                     "run stability on the strip model of the same hull (its linear restoring is in `fowtsim linear`'s "
-                     "matrices)");
-  const auto p = coupling::build_system(sys, {.waves = false}).platform;
+  const analysis::StabilityReport report = analysis::stability_report(sys, case_path);
   const coupling::StabilityOptions& o = sys.stability;
   io::require_output_dir(out_dir, "stability");
   const std::string stem = (fs::path(out_dir) / fs::path(case_path).stem()).string();
@@ -66,20 +59,21 @@ int run_stability(const StabilityArgs& a) {
   sum << head
       << "condition,axis_deg,displacement_t,gm_m,equilibrium_heel_deg,wind_mps,wind_heel_deg,second_intercept_deg,"
          "vanishing_deg,range_deg,downflooding_deg,curve_end_deg,area_righting_MNm_rad,area_heeling_MNm_rad,area_ratio,criterion\n";
-  const bool has_windage = analysis::has_wind_heeling(sys);
-  for (const analysis::StabilityCondition& c : analysis::stability_conditions(*p)) {
-    try {
-      const RigidMotion eq = analysis::free_floating_equilibrium(*p, c);
+  const bool has_windage = report.has_windage;
+  for (const analysis::StabilityConditionReport& cr : report.conditions) {
+    const analysis::StabilityCondition& c = cr.condition;
+    if (cr.equilibrium) {
+      const RigidMotion& eq = *cr.equilibrium;
       const Vec3 e = euler_from_rotation(eq.orientation);
       std::printf("%s: equilibrium heave %.4f m, roll %.3f deg, pitch %.3f deg (heel %.3f deg)\n", c.name.c_str(),
                   eq.position_m.z(), deg(e(0)), deg(e(1)), deg(std::acos(std::clamp(eq.orientation(2, 2), -1.0, 1.0))));
-    } catch (const NumericalError& err) {  // a result here, not a failure: the curves below show why
-      std::printf("%s: NO EQUILIBRIUM - %s\n", c.name.c_str(), err.what());
+    } else {
+      std::printf("%s: NO EQUILIBRIUM - %s\n", c.name.c_str(), cr.equilibrium_error.c_str());
     }
-    const double wind = c.name == "intact" ? o.wind_intact_ms : o.wind_damaged_ms;
-    for (double axis : o.axes_rad) {
-      const analysis::HeelingMoment hm = has_windage ? analysis::wind_heeling_moment(sys, *p, wind) : analysis::HeelingMoment{};
-      const analysis::GzCurve curve = analysis::gz_curve(*p, c, axis, o, hm);
+    const double wind = cr.wind_ms;
+    for (std::size_t k = 0; k < cr.curves.size(); ++k) {
+      const double axis = cr.axes_rad[k];
+      const analysis::GzCurve& curve = cr.curves[k];
       for (const auto& pt : curve.points)
         gz << c.name << "," << num(deg(axis)) << "," << num(deg(pt.heel_rad)) << "," << num(pt.gz_m) << ","
            << num(pt.righting_moment_Nm / 1e6) << "," << num(pt.heeling_moment_Nm / 1e6) << "," << num(pt.heave_m) << ","
