@@ -1,6 +1,13 @@
+# The design study (`fowtsim sweep`: its reader, stages, run and summaries) is a library of its own,
+# which the CLI and the Python module (fowtsim.sweep) both run.
+set(FOWT_SWEEP_SRC sweep_study.cpp load_cases.cpp sweep_stages.cpp sweep_run.cpp sweep_summary.cpp load_case_report.cpp)
+list(TRANSFORM FOWT_SWEEP_SRC PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+add_library(fowt_sweep STATIC ${FOWT_SWEEP_SRC})
+target_link_libraries(fowt_sweep PUBLIC fowt_io fowt_post)
 file(GLOB FOWT_APP_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM FOWT_APP_SRC ${FOWT_SWEEP_SRC})
 add_executable(fowtsim ${FOWT_APP_SRC})
-target_link_libraries(fowtsim PRIVATE fowt_io fowt_post)
+target_link_libraries(fowtsim PRIVATE fowt_sweep fowt_io fowt_post)
 # The command line is parsed with CLI11 (header-only; Debian: libcli11-dev): its CMake package, or
 # its header where a distribution ships no package file.
 find_package(CLI11 CONFIG QUIET)
@@ -18,4 +25,5 @@ endif()
 find_package(OpenMP)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(fowtsim PRIVATE OpenMP::OpenMP_CXX)
+  target_link_libraries(fowt_sweep PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -1,0 +1,46 @@
+#pragma once
+/// \file A design study run (`fowtsim sweep`, Python's fowtsim.sweep; docs/sweep.md): every design
+/// of this process's share through its stages in parallel (OpenMP), each finished stage a file in
+/// OUTPUT/designs/ (so an interrupted study resumes), then the merged summary: OUTPUT/summary.csv
+/// (and summary.h5, and with `load_cases:` fatigue.csv and extremes.csv).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "apps/sweep_study.hpp"
+#include "apps/sweep_summary.hpp"
+
+namespace fowt::apps {
+
+struct SweepRunOptions {
+  std::string output_dir;  ///< OUTPUT; empty: the study's `output:`
+  int threads = 0;         ///< designs at once; 0: the study's `threads:`, else OpenMP's default
+  bool hdf5 = false;       ///< also summary.h5 (as the study's `output: {hdf5: true}`)
+  /// The progress lines (the study started, each stage computed, this rank's count), in order;
+  /// called one at a time. Empty: none.
+  std::function<void(const std::string&)> on_line;
+};
+
+struct SweepRun {
+  int rank = 0, size = 1;       ///< this process among those started by mpirun
+  std::size_t designs_run = 0;  ///< this rank's share
+  int threads = 1;
+  int computed = 0, reused = 0, failed = 0;  ///< design stages
+  double wall_s = 0.0;
+  /// false: designs of other ranks are still running, no summary yet (the last rank writes it).
+  bool complete = false;
+  SweepSummary summary;
+  int failed_rows = 0;             ///< rows of the summary whose status is "failed: ..."
+  std::string output_dir;
+  std::vector<std::string> files;  ///< written: summary.csv, summary.h5, fatigue.csv, extremes.csv
+};
+
+/// Runs study `st` (read_study). Throws InputError (an unusable output folder, HDF5 asked for
+/// without it) and OutputError (a design's file not written); a failing design is a row with its
+/// message, not an exception.
+SweepRun run_study(const StudyDefinition& st, const SweepRunOptions& o);
+
+/// A text made fit for a CSV cell of the summary (',', '"' -> ';', line breaks -> ' ').
+std::string clean_csv(std::string s);
+
+}  // namespace fowt::apps
