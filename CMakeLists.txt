@@ -95,7 +95,10 @@ if(CMAKE_C_COMPILER AND NOT CMAKE_DISABLE_FIND_PACKAGE_HDF5)
           list(APPEND FOWT_HDF5_LIBS ${l})
         endif()
       endforeach()
-      target_link_libraries(fowt_hdf5 INTERFACE ${FOWT_HDF5_LIBS})
+      # A shared object cannot hold the static library's non-PIC code: a target with the property
+      # FOWT_HDF5_SHARED (the Python module) links the shared library instead.
+      target_link_libraries(fowt_hdf5 INTERFACE
+        "$<IF:$<BOOL:$<TARGET_PROPERTY:FOWT_HDF5_SHARED>>,${HDF5_C_LIBRARIES},${FOWT_HDF5_LIBS}>")
       target_link_options(fowt_hdf5 INTERFACE LINKER:--as-needed)  # drops the libraries nothing used needs
       message(STATUS "fowtsim: HDF5 linked statically: ${FOWT_HDF5_STATIC}")
     else()

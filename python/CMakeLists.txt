@@ -9,7 +9,7 @@
 # keeps -fPIC from stopping the inlining of the libraries' own non-inline functions (what -fPIE
 # allows): the same code, the same speed for the CLI.
 set(FOWT_PY_LIBS fowt_core fowt_hydro fowt_structure fowt_mooring fowt_aero fowt_control fowt_coupling
-    fowt_analysis fowt_post fowt_io)
+    fowt_analysis fowt_post fowt_io fowt_sweep)
 foreach(lib ${FOWT_PY_LIBS})
   set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -17,9 +17,11 @@ foreach(lib ${FOWT_PY_LIBS})
   endif()
 endforeach()
 
-pybind11_add_module(fowtsim_python MODULE bindings.cpp simulation_binding.cpp case_dict.cpp post_binding.cpp)
-target_link_libraries(fowtsim_python PRIVATE fowt_io fowt_post)
+pybind11_add_module(fowtsim_python MODULE bindings.cpp simulation_binding.cpp case_dict.cpp post_binding.cpp
+                    analysis_binding.cpp)
+target_link_libraries(fowtsim_python PRIVATE fowt_sweep fowt_io fowt_post)
 set_target_properties(fowtsim_python PROPERTIES
+  FOWT_HDF5_SHARED ON  # fowt_io's HDF5 (sweep summaries): the shared library (CMakeLists.txt)
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/fowtsim)
 target_compile_definitions(fowtsim_python PRIVATE FOWT_PYTHON_INTERPRETER="${Python3_EXECUTABLE}")
@@ -42,7 +44,7 @@ if(FOWT_BUILD_TESTS)
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(Python.${name} PROPERTIES TIMEOUT 600
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FOWTSIM_CLI=$<TARGET_FILE:fowtsim>;FOWTSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FOWTSIM_CLI=$<TARGET_FILE:fowtsim>;FOWTSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR};FOWTSIM_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
   # The example scripts run as they are documented (docs/python.md).
   file(GLOB FOWT_PY_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/python_*.py)
@@ -50,7 +52,8 @@ if(FOWT_BUILD_TESTS)
     get_filename_component(name ${ex} NAME_WE)
     add_test(NAME Python.example.${name} COMMAND ${Python3_EXECUTABLE} ${ex}
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    # FOWTSIM_EXAMPLE_SHORT: the examples' short settings (a few seconds each; docs/python.md).
     set_tests_properties(Python.example.${name} PROPERTIES TIMEOUT 600
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FOWTSIM_EXAMPLE_SHORT=1;MPLBACKEND=Agg")
   endforeach()
 endif()

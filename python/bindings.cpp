@@ -272,4 +272,5 @@ PYBIND11_MODULE(_core, m) {
   bind_simulation(m);
   bind_case_tree(m);
   bind_post(m);
+  bind_analyses(m);
 }

@@ -75,5 +75,7 @@ void bind_simulation(pybind11::module_& m);
 void bind_case_tree(pybind11::module_& m);
 /// fowtsim._core.rainflow, damage_equivalent_load (python/post_binding.cpp).
 void bind_post(pybind11::module_& m);
+/// fowtsim._core.equilibrium, curve, aero_map, stability, sweep (python/analysis_binding.cpp).
+void bind_analyses(pybind11::module_& m);
 
 }  // namespace fowt::python

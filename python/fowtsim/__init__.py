@@ -24,8 +24,9 @@ __version__ = _core.__version__
 for _e in (Error, InputError, NumericalError):
     _e.__module__ = "fowtsim"  # shown as fowtsim.InputError in tracebacks
 del _e
-__all__ = ["Error", "InputError", "NumericalError", "Model", "Result", "Simulation", "load", "loads", "run",
-           "read_out", "linear", "rainflow", "damage_equivalent_load", "__version__"]
+__all__ = ["Error", "InputError", "NumericalError", "Model", "Result", "Simulation", "Table", "load", "loads", "run",
+           "read_out", "linear", "equilibrium", "curve", "aero_map", "stability", "sweep", "rainflow",
+           "damage_equivalent_load", "__version__"]
 
 
 def _yaml(value, nested=False):
@@ -405,3 +406,150 @@ def damage_equivalent_load(x, m, n_eq=None, duration=None, f_eq=1.0):
             raise InputError("damage_equivalent_load: give n_eq, or the series' duration [s] (n_eq = f_eq duration)")
         n_eq = float(f_eq) * float(duration)
     return _core.damage_equivalent_load(x, float(m), float(n_eq))
+
+
+class Table(dict):
+    """A table as a dict of columns: name -> numpy array (float64, or str for text columns), in the
+    order and with the names (units in the name) of the CSV file the CLI writes for it."""
+
+    @property
+    def columns(self):
+        return list(self)
+
+    @property
+    def n_rows(self):
+        return len(next(iter(self.values()))) if self else 0
+
+    def rows(self, **where):
+        """The rows where every given column equals the given value -> Table (e.g. rows(stage="linear"))."""
+        import numpy as np
+        keep = np.ones(self.n_rows, dtype=bool)
+        for k, v in where.items():
+            if k not in self:
+                raise KeyError(f"no column {k!r} (columns: {', '.join(self)})")
+            keep &= self[k] == v
+        return Table({k: c[keep] for k, c in self.items()})
+
+    def to_pandas(self):
+        """A pandas DataFrame of the columns; needs pandas."""
+        try:
+            import pandas
+        except ImportError as e:
+            raise ImportError("Table.to_pandas needs pandas (Debian: python3-pandas)") from e
+        return pandas.DataFrame(dict(self))
+
+    def __repr__(self):
+        return f"fowtsim.Table({len(self)} columns x {self.n_rows} rows: {', '.join(list(self)[:6])}" + \
+            (", ...)" if len(self) > 6 else ")")
+
+
+def _table(d):
+    import numpy as np
+    return Table({k: (v if isinstance(v, np.ndarray) else np.array(v, dtype=str)) for k, v in d.items()})
+
+
+def _floats(what, values, allow_scalar=True):
+    """A sequence of finite numbers from Python data, or InputError naming `what`."""
+    if allow_scalar and isinstance(values, numbers.Real) and not isinstance(values, bool):
+        values = [values]
+    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+        raise InputError(f"{what}: expected a list of numbers, got {type(values).__name__} {values!r}")
+    out = []
+    for v in values:
+        if isinstance(v, bool) or not isinstance(v, numbers.Real):
+            raise InputError(f"{what}: expected numbers, got {type(v).__name__} {v!r}")
+        x = float(v)
+        if not math.isfinite(x):
+            raise InputError(f"{what}: expected finite numbers, got {x}")
+        out.append(x)
+    return out
+
+
+def equilibrium(model):
+    """The static equilibrium in calm water with the mean wind and current (what `fowtsim linear`
+    linearises about; the case's initial offsets and waves are left out) -> dict:
+
+      pose              {surge, sway, heave [m], roll, pitch, yaw [rad]} of the platform reference point
+      q, v              the state (as Simulation.q / .v)
+      operating_point   {rotor_speed_rads, pitch_rad, gen_torque_Nm, thrust_N} or None (no rotor)
+      channels, units   the case's output channels at the equilibrium (outputs.channels; OpenFAST units)
+
+    Raises NumericalError when no equilibrium is found."""
+    return _core.equilibrium(_model(model)._case)
+
+
+def curve(model, winds=None):
+    """`fowtsim curve` without files: the steady operating point of the case's rotor and baseline
+    controller at each hub-height wind speed [m/s] (default 3, 4, ... 25) -> Table with the columns of
+    <case>_curve.csv: wind_m/s, RotSpeed_rpm, BldPitch_deg, GenPwr_kW, RotPwr_kW, RotThrust_kN,
+    RotTorq_kNm, GenTq_kNm, RtAeroCp_-, RtAeroCt_-, region3 (1.0 above rated)."""
+    w = list(range(3, 26)) if winds is None else winds
+    return _table(_core.curve(_model(model)._case, _floats("curve: winds [m/s]", w)))
+
+
+def aero_map(model, rpm, tsr=None, pitch_deg=None):
+    """`fowtsim curve --map` without files: Cp and Ct of the rotor at a fixed speed `rpm` over the
+    tip-speed ratios `tsr` (default 2 to 16 by 0.5) and pitch angles `pitch_deg` (default -2 to 30 by
+    2) -> Table with the columns of <case>_aeromap.csv (tsr_-, pitch_deg, wind_m/s, Cp_-, Ct_-,
+    RotPwr_kW, RotThrust_kN)."""
+    t = [2.0 + 0.5 * i for i in range(29)] if tsr is None else tsr
+    p = [-2.0 + 2.0 * i for i in range(17)] if pitch_deg is None else pitch_deg
+    r = _floats("curve: rpm", rpm)
+    if len(r) != 1:
+        raise InputError("curve: rpm: one rotor speed [rpm]")
+    return _table(_core.aero_map(_model(model)._case, r[0], _floats("curve: tsr", t), _floats("curve: pitch_deg", p)))
+
+
+def stability(model):
+    """`fowtsim stability` without files: intact and damaged static stability -> dict:
+
+      gz                 Table, the columns of <case>_stability_gz.csv (condition, axis_deg, heel_deg,
+                         gz_m, righting_moment_MNm, heeling_moment_MNm, heave_m, trim_deg,
+                         downflooding_freeboard_m)
+      summary            Table, the columns of <case>_stability.csv (condition, axis_deg,
+                         displacement_t, gm_m, ..., area_ratio, criterion); NaN where the CSV is empty
+      equilibrium        {condition: {surge ... yaw, heel [m, rad]} or None (no equilibrium)}
+      equilibrium_error  {condition: why} for those without one
+      has_windage        whether the platform has `windage` (a wind heeling moment)"""
+    r = _core.stability(_model(model)._case)
+    r["gz"] = _table(r["gz"])
+    r["summary"] = _table(r["summary"])
+    return r
+
+
+class SweepResult:
+    """fowtsim.sweep's result: `summary` (Table: design, stage, status, the parameters, the metrics; the
+    rows and columns of OUTPUT/summary.csv, NaN where it is empty), `parameters` (their names),
+    `output_dir`, `files` (written), `computed`, `reused` (design stages), `failed` (rows failed),
+    `threads`, `wall_s`, `complete` (False: other MPI ranks still run designs)."""
+
+    def __init__(self, d):
+        import numpy as np
+        s = _table(d.pop("summary"))
+        if "design" in s:
+            s["design"] = s["design"].astype(np.int64)
+        self.summary = s
+        self.__dict__.update(d)
+
+    def stage(self, name):
+        """The summary's rows of one stage ("linear", "time_domain") -> Table."""
+        return self.summary.rows(stage=name)
+
+    def to_pandas(self):
+        return self.summary.to_pandas()
+
+    def __repr__(self):
+        return f"fowtsim.SweepResult({self.summary.n_rows} rows, {self.computed} computed, {self.reused} reused, " \
+               f"{self.failed} failed -> {self.output_dir})"
+
+
+def sweep(study, threads=None, output=None, hdf5=False, progress=None):
+    """`fowtsim sweep STUDY.yaml` (docs/sweep.md): every design through the study's stages, `threads`
+    designs at once (default: the study's `threads:`, else OMP_NUM_THREADS or every core). As the
+    CLI, each stage's result is a file in OUTPUT/designs/ (so a repeated call reuses them) and
+    OUTPUT/summary.csv is written; OUTPUT is `output` or the study's `output:`. `progress`: called
+    with each of the CLI's progress lines (e.g. print). -> SweepResult (its .summary a Table)."""
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, numbers.Integral) or threads < 1):
+        raise InputError(f"sweep: threads: expected a whole number >= 1, got {threads!r}")
+    return SweepResult(_core.sweep(str(study), "" if output is None else str(output), int(threads or 0), bool(hdf5),
+                                   progress))
