@@ -9,7 +9,8 @@ running pip, and python/fowtsim/*.py go beside it. Nothing is downloaded: with D
 
 Environment (all optional):
   FOWTSIM_CMAKE_BUILD_DIR  the CMake build folder to (re)use, e.g. `build` (an existing build is
-                           only brought up to date); default <FOWTSIM_BUILD_BASE>/cmake
+                           only brought up to date, its configuration kept: it must be for the same
+                           interpreter as pip's); default <FOWTSIM_BUILD_BASE>/cmake
   FOWTSIM_PREBUILT         a CMake build folder whose python/fowtsim/_core*.so is taken as it is
                            (no CMake run; the packaging test does this)
   FOWTSIM_BUILD_BASE       where setuptools and CMake put their files; default build-pip/ here
@@ -40,6 +41,18 @@ def version():
 BUILD_BASE = os.path.abspath(os.environ.get("FOWTSIM_BUILD_BASE", os.path.join(HERE, "build-pip")))
 
 
+def cached_python(folder):
+    """The interpreter an existing CMake build folder builds the module for (None: a new folder)."""
+    cache = os.path.join(folder, "CMakeCache.txt")
+    if not os.path.exists(cache):
+        return None
+    with open(cache, encoding="utf-8", errors="replace") as f:
+        for line in f:
+            if line.startswith("Python3_EXECUTABLE:"):
+                return line.split("=", 1)[1].strip()
+    return ""
+
+
 class CMakeBuild(build_ext):
     """Builds fowtsim._core with CMake (or takes a prebuilt one) instead of compiling sources."""
 
@@ -61,13 +74,17 @@ class CMakeBuild(build_ext):
     def cmake(self, folder):
         if shutil.which("cmake") is None:
             raise RuntimeError("setup.py: the build needs cmake (Debian: cmake) and the packages of `make deps`")
-        configure = ["cmake", "-S", HERE, "-B", folder, "-DCMAKE_BUILD_TYPE=Release", "-DFOWT_PYTHON=ON",
-                     f"-DPython3_EXECUTABLE={sys.executable}"]
-        if not os.path.exists(os.path.join(folder, "CMakeCache.txt")):
-            configure += ["-DFOWT_BUILD_TESTS=OFF", "-DFOWT_BUILD_BENCH=OFF"]
+        cached = cached_python(folder)
+        if cached is None:  # a new folder: only what the module needs
+            configure = ["cmake", "-S", HERE, "-B", folder, "-DCMAKE_BUILD_TYPE=Release", "-DFOWT_PYTHON=ON",
+                         f"-DPython3_EXECUTABLE={sys.executable}", "-DFOWT_BUILD_TESTS=OFF", "-DFOWT_BUILD_BENCH=OFF"]
             if shutil.which("ninja"):
                 configure += ["-G", "Ninja"]
-        subprocess.check_call(configure)
+            subprocess.check_call(configure)
+        elif os.path.realpath(cached) != os.path.realpath(sys.executable):
+            # an existing build folder keeps its interpreter (its tests run with it): not re-pointed here
+            raise RuntimeError(f"setup.py: {folder} builds the module for {cached}, pip runs {sys.executable} "
+                               f"({os.path.realpath(sys.executable)}): give another FOWTSIM_CMAKE_BUILD_DIR")
         jobs = os.environ.get("FOWTSIM_BUILD_JOBS", str(os.cpu_count() or 1))
         subprocess.check_call(["cmake", "--build", folder, "-j", jobs, "--target", "fowtsim_python"])
 

@@ -12,7 +12,7 @@ whose heave period stays above 20 s go on to a coupled time-domain run. Writes O
 (the CLI's table, with OUT_DIR/designs/ holding each design's stages: a second run reuses them) and
 OUT_DIR/heave_plate_sweep.png (OUT_DIR: default results/python_heave_plate_sweep).
 
-FOWTSIM_EXAMPLE_SHORT=1 (ctest's Python.example.python_heave_plate_sweep): three diameters, the
+FOWTSIM_EXAMPLE_SHORT=1 (ctest's Python.example.python_heave_plate_sweep): 28, 30 and 32 m, the
 linear stage only: a few seconds.
 """
 import json
@@ -62,7 +62,7 @@ def main(argv):
 
 def sweep_and_plot(out, argv):
     threads = int(argv[argv.index("--threads") + 1]) if "--threads" in argv else 2
-    diameters = [24, 28, 32] if SHORT else [24, 26, 28, 30, 32]
+    diameters = [28, 30, 32] if SHORT else [24, 26, 28, 30, 32]  # 24 m: no operating equilibrium (a row saying so)
     out.mkdir(parents=True, exist_ok=True)
     path = out / "study.yaml"
     path.write_text(json.dumps(study(diameters, time_domain=not SHORT), indent=1))
