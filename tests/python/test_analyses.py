@@ -49,6 +49,17 @@ def test_equilibrium_of_an_added_mass_is_the_wall_sided_sinkage():
     assert eq["q"][2] == eq["pose"]["heave"]
 
 
+def test_equilibrium_errors():
+    # twice the mass: the hull sinks past its columns' tops (10.7 m freeboard, 48 m needed): no restoring
+    m = fowtsim.load(TWIN / "free_decay_heave.yaml", set={"platform.masses.0.mass": 2 * MASS})
+    with pytest.raises(fowtsim.NumericalError, match="static equilibrium"):
+        fowtsim.equilibrium(m)
+    with pytest.raises(fowtsim.InputError, match=r"platform\.masses\[0\]\.mass: expected a number, got 'heavy'"):
+        fowtsim.equilibrium(fowtsim.load(TWIN / "free_decay_heave.yaml", set={"platform.masses.0.mass": "heavy"}))
+    with pytest.raises(fowtsim.InputError, match=r"cannot open|no such|not found"):
+        fowtsim.equilibrium(TWIN / "missing.yaml")
+
+
 def test_equilibrium_is_the_one_linear_linearises_about():
     m = fowtsim.load(SOURCE / "cases" / "oc4_5mw" / "rated_jonswap.yaml")
     eq, lin = fowtsim.equilibrium(m), fowtsim.linear(m)
