@@ -57,7 +57,7 @@ def test_pip_install_into_a_venv_and_import(tmp_path):
     env.update(FOWTSIM_PREBUILT=str(build), FOWTSIM_BUILD_BASE=str(tmp_path / "pip-build"), PIP_NO_INPUT="1",
                PIP_DISABLE_PIP_VERSION_CHECK="1")
     before = set(p.relative_to(SOURCE) for p in (SOURCE / "python").rglob("*"))
-    p = subprocess.run([str(py), "-m", "pip", "install", "--no-build-isolation", "--no-index", str(SOURCE)],
+    p = subprocess.run([str(py), "-m", "pip", "install", "--no-build-isolation", "--no-index", "--no-cache-dir", str(SOURCE)],
                        env=env, capture_output=True, text=True, cwd=tmp_path)
     assert p.returncode == 0, p.stdout + p.stderr
     # nothing left in the source tree (setuptools' folders go to FOWTSIM_BUILD_BASE)
