@@ -38,6 +38,7 @@ struct RunArgs {
   int threads = 0;                     ///< --threads; 0: default_threads()
   std::vector<std::string> allow;      ///< an OpenFAST deck's approximations (--allow)
   std::string hydro;                   ///< --hydro strip
+  bool print = false;                  ///< check --print
 };
 
 /// The options `run` and `check` share (`check` takes `run`'s command line, writes nothing).
@@ -47,8 +48,16 @@ std::shared_ptr<RunArgs> add_run_options(CLI::App& cmd, bool check) {
   add_case_overrides(cmd, a->overrides);
   add_deck_options(cmd, a->allow, a->hydro);
   if (check) {
-    cmd.add_option("-o,--output", a->out_dir, "accepted as for run and ignored: check writes no files")->type_name("DIR");
+    a->out_dir.clear();
+    cmd.add_option("-o,--output", a->out_dir,
+                   "with --print: write DIR/<case>.resolved.yaml (data-file paths relative to DIR) instead of stdout; "
+                   "else accepted as for run and ignored")
+        ->type_name("DIR");
     cmd.add_flag("-q,--quiet", a->quiet, "accepted as for run and ignored: check prints one line");
+    cmd.add_flag("--print", a->print,
+                 "write the case as read, as one YAML case: every default filled in, section files inlined, each "
+                 "value's origin (FILE:LINE or default) in a comment; to stdout with data-file paths relative to the "
+                 "case's folder (save it beside the case to run it), or with -o DIR to DIR/<case>.resolved.yaml");
   } else {
     add_output_dir(cmd, a->out_dir, "<case>.out (the time series; .outb with outputs.format: binary), <case>.sum.txt and <case>.events.csv");
     cmd.add_flag("-q,--quiet", a->quiet, "no progress bar, events or timing on stderr");
@@ -197,6 +206,27 @@ int run_case(const RunArgs& a) {
 
 }  // namespace
 
+/// `check --print`: the case as read (io/case_resolution.hpp), to stdout or DIR/<case>.resolved.yaml.
+int print_resolved(const RunArgs& a, const io::LoadedCase& c, const std::string& valid) {
+  namespace fs = std::filesystem;
+  io::ResolvedYamlOptions opt;
+  opt.paths_relative_to = a.out_dir.empty() ? fs::path(a.case_path).parent_path().string() : a.out_dir;
+  if (opt.paths_relative_to.empty()) opt.paths_relative_to = ".";
+  opt.header = {std::string("fowtsim ") + FOWT_VERSION + " check --print: " + valid,
+                "every value as read (FILE:LINE) or defaulted (default); sections kept in their own files are inlined;",
+                "data-file paths are relative to " + opt.paths_relative_to + "/"};
+  for (const std::string& s : a.overrides) opt.header.push_back("--set " + s);
+  const std::string text = io::resolved_yaml(c.resolved, opt);
+  if (a.out_dir.empty()) {
+    io::write_text("", text, "check --print");
+    return 0;
+  }
+  const fs::path out = fs::path(a.out_dir) / (fs::path(a.case_path).stem().string() + ".resolved.yaml");
+  io::write_text(out.string(), text, "check --print");
+  std::printf("%s\nwrote %s\n", valid.c_str(), out.string().c_str());
+  return 0;
+}
+
 Action add_check(CLI::App& cli) {
   CLI::App* cmd = cli.add_subcommand("check", "validate a case file, simulate nothing");
   const auto a = add_run_options(*cmd, true);
@@ -206,9 +236,14 @@ Action add_check(CLI::App& cli) {
     coupling::SystemDefinition sys = c.system;
     sys.sim.threads = default_threads();  // the wave-kinematics cache is built as for a run
     analysis::Simulation sim(sys);
-    std::printf("%s: valid (%zu hull members, %zu output channels)\n", a->case_path.c_str(),
-                c.system.hull.members.size(), sim.channels().size());
-    return 0;
+    char valid[512];
+    std::snprintf(valid, sizeof valid, "%s: valid (%zu hull members, %zu output channels)", a->case_path.c_str(),
+                  c.system.hull.members.size(), sim.channels().size());
+    if (!a->print) {
+      std::printf("%s\n", valid);
+      return 0;
+    }
+    return print_resolved(*a, c, valid);
   };
 }
 

@@ -21,6 +21,20 @@ void ErrorList::check(bool ok, const std::string& where, const char* key, double
   add(os.str());
 }
 
+void ErrorList::explain(const std::string& key_path, bool subtree) {
+  (subtree ? explained_trees_ : explained_).push_back(key_path);
+}
+
+bool ErrorList::explained(const std::string& key_path) const {
+  for (const std::string& k : explained_)
+    if (k == key_path) return true;
+  for (const std::string& t : explained_trees_)
+    if (key_path.size() > t.size() && key_path.compare(0, t.size(), t) == 0 &&
+        (key_path[t.size()] == '.' || key_path[t.size()] == '['))
+      return true;
+  return false;
+}
+
 void ErrorList::throw_if_any() const {
   if (!empty()) throw InputError(format());
 }

@@ -44,8 +44,15 @@ class ErrorList {
   /// Throws InputError listing every message, if there is any.
   void throw_if_any() const;
 
+  /// The errors at `key_path` (and, with `subtree`, under it) are explained by a message already
+  /// given: a misspelt key's intended name is not reported missing again; a kind (`type:`) given
+  /// wrongly does not report the keys that do not go with the kind it fell back to.
+  void explain(const std::string& key_path, bool subtree);
+  bool explained(const std::string& key_path) const;
+
  private:
   std::vector<std::string> messages_;
+  std::vector<std::string> explained_, explained_trees_;
 };
 
 /// Throws NumericalError naming `what` if `x` is not finite.

@@ -282,175 +282,205 @@ std::vector<CachePoint> Hull::cache_points(const RigidMotion& reference_pose) co
   return pts;
 }
 
+struct Hull::EvalContext {
+  double t_s;
+  const RigidMotion& body;
+  double ramp;
+  const WaveKinematicsCache* cache;
+  const WaveField* field;  ///< the exact field when there is no cache
+  bool waves_on;
+  const CurrentProfile& current;
+  bool current_on;
+  Vec3 current_dir;
+  bool rotating;  ///< the body turns: centripetal terms
+  bool linear_hs;
+  Vec6 dx;  ///< linear hydrostatics: the body's displacement
+};
+
+double Hull::member_level(const MemberData& m, const MemberGeometry& g, std::size_t im, const EvalContext& c) const {
+  double level = env_.mean_level_m;
+  if (!c.waves_on) return level;
+  const double t_s = c.t_s, ramp = c.ramp;
+  if (c.cache) return level + ramp * c.cache->elevation(strips_.size() + 2 * members_.size() + im, t_s);
+  const WaveField* field = c.field;
+  const Vec3 p = c.body.position_m + c.body.orientation * m.waterline_body_m;
+  level += ramp * field->elevation(t_s, p.x(), p.y());
+  // Refine the axis/surface crossing: f(s) = z(s) - SWL - ramp eta(x(s), y(s)).
+  const double tz = g.t.z();
+  if (m.refine_waterline && std::abs(tz) > 1e-3) {
+    double s0 = (level - g.a_m.z()) / tz;
+    if (s0 >= -g.length_m && s0 <= 2.0 * g.length_m) {
+      auto f = [&](double s) {
+        const Vec3 q = g.a_m + s * g.t;
+        return q.z() - env_.mean_level_m - ramp * field->elevation(t_s, q.x(), q.y());
+      };
+      double f0 = f(s0);
+      double s1 = s0 - f0 / tz;
+      for (int it = 0; it < 8 && std::abs(s1 - s0) > 1e-7; ++it) {
+        const double f1 = f(s1);
+        const double slope = (f1 - f0) / (s1 - s0);
+        if (std::abs(slope) < 1e-9) break;
+        s0 = s1;
+        f0 = f1;
+        s1 -= f1 / slope;
+      }
+      level = g.a_m.z() + s1 * tz;
+    }
+  }
+  return level;
+}
+
+void Hull::member_flow_loads(const MemberData& m, const MemberGeometry& g, std::size_t im, double level,
+                             const EvalContext& c, MemberLoads& ml, Mat6& added_mass) const {
+  double w0, w1;
+  possibly_wet_interval(g, level, w0, w1);
+  if (!(w1 > w0)) return;
+  const RigidMotion& body = c.body;
+  const double t_s = c.t_s, ramp = c.ramp;
+  const WaveKinematicsCache* cache = c.cache;
+  const WaveField* field = c.field;
+  const Vec3& w_b = body.omega_rads;
+  const std::size_t ns = strips_.size();
+  const Mat3 unit_am = unit_added_mass(m, g);
+  Vec3 f_drag = Vec3::Zero(), m_drag = Vec3::Zero(), f_in = Vec3::Zero(), m_in = Vec3::Zero();
+  StripMassMoments strip_mass;
+  for (std::size_t j = m.first_strip; j < m.first_strip + m.n_strips; ++j) {
+    if (strips_[j].s1 <= w0 || strips_[j].s0 >= w1) continue;
+    const StripWetting w = strip_wetting(g, level, strips_[j].s0, strips_[j].s1);
+    if (w.length_m <= 0.0) continue;
+    const double ds = w.length_m;
+    const PointMotion pm = point_motion(body, m.body.a_m + w.centre_s * m.body.t);
+    Vec3 uw = Vec3::Zero(), aw = Vec3::Zero();
+    if (cache) {
+      const FluidKinematics k = cache->kinematics(j, t_s);
+      uw = k.velocity_ms;
+      aw = k.acceleration_ms2;
+    } else if (c.waves_on) {
+      const FluidKinematics k = field->kinematics(t_s, pm.position_m);
+      uw = k.velocity_ms;
+      aw = m.maccamy_fuchs ? field->maccamy_fuchs_acceleration(t_s, pm.position_m, m.body.radius_m)
+                           : k.acceleration_ms2;
+    }
+    if (c.current_on) uw += c.current.speed(pm.position_m.z(), env_) * c.current_dir;
+    const Vec3 ur = ramp * uw - pm.velocity_ms;
+    aw *= ramp;
+    const Vec3 r = pm.position_m - body.position_m;
+    Vec3 fd, fi;
+    if (g.shape == MemberShape::circular) {
+      const Vec3 un = ur - ur.dot(g.t) * g.t;
+      fd = (m.drag1 * ds * un.norm()) * un;
+      fi = (m.inertia1 * ds) * (aw - aw.dot(g.t) * g.t);
+    } else {
+      const double u1 = ur.dot(g.e1), u2 = ur.dot(g.e2);
+      fd = ds * (m.drag1 * std::abs(u1) * u1 * g.e1 + m.drag2 * std::abs(u2) * u2 * g.e2);
+      fi = ds * (m.inertia1 * aw.dot(g.e1) * g.e1 + m.inertia2 * aw.dot(g.e2) * g.e2);
+    }
+    if (m.amass1 != 0.0 || m.amass2 != 0.0) {
+      strip_mass.add(ds, r);
+      if (c.rotating) fi -= ds * (unit_am * w_b.cross(w_b.cross(r)));
+    }
+    f_drag += fd;
+    m_drag += r.cross(fd);
+    f_in += fi;
+    m_in += r.cross(fi);
+  }
+  strip_mass.add_to(added_mass, unit_am);
+  // Ends.
+  for (int e = 0; e < 2; ++e) {
+    const double s = e == 0 ? 0.0 : g.length_m;
+    const EndData& ed = m.end[e];
+    if (ed.drag_coeff == 0.0 && ed.added_mass == 0.0 && ed.fk_area_m2 == 0.0) continue;
+    const double wet = section_wet_fraction(g, level, s);  // of the end's section
+    if (wet <= 0.0) continue;
+    const PointMotion pm = point_motion(body, m.body.a_m + s * m.body.t);
+    FluidKinematics k;
+    if (cache) {
+      k = cache->kinematics(ns + 2 * im + e, t_s);
+    } else if (c.waves_on) {
+      k = field->kinematics(t_s, pm.position_m);
+    }
+    Vec3 uw = k.velocity_ms;
+    if (c.current_on) uw += c.current.speed(pm.position_m.z(), env_) * c.current_dir;
+    const double uax = (ramp * uw - pm.velocity_ms).dot(g.t);
+    const Vec3 r = pm.position_m - body.position_m;
+    const Vec3 fd = (wet * ed.drag_coeff * std::abs(uax) * uax) * g.t;
+    // Froude-Krylov end pressure, plus the diffraction share of the axial added mass (the
+    // fluid's acceleration acting on it, as HydroDyn's end loads: AM_End times the fluid
+    // acceleration).
+    const double a_centripetal = c.rotating ? w_b.cross(w_b.cross(r)).dot(g.t) : 0.0;
+    const Vec3 fi = wet *
+                    ((e == 0 ? 1.0 : -1.0) * ed.fk_area_m2 * ramp * k.dynamic_pressure_Pa +
+                     ed.added_mass * (ramp * k.acceleration_ms2.dot(g.t) - a_centripetal)) *
+                    g.t;
+    f_drag += fd;
+    m_drag += r.cross(fd);
+    f_in += fi;
+    m_in += r.cross(fi);
+    if (ed.added_mass != 0.0) add_point_mass(added_mass, wet * ed.added_mass * g.t * g.t.transpose(), r);
+  }
+  ml.drag = {f_drag, m_drag};
+  ml.inertia = {f_in, m_in};
+}
+
+Wrench Hull::member_buoyancy_in(const MemberData& m, const MemberGeometry& g, double level, const EvalContext& c) const {
+  if (c.linear_hs) return wrench_from_vector(m.f0 - m.k0 * c.dx);
+  if (m.flooded) return Wrench{};
+  const double rho_g = env_.density_kgm3 * env_.gravity_ms2;
+  const RigidMotion& body = c.body;
+  const SubmergedVolume sv = submerged_volume(g, level);
+  const Vec3 f(0.0, 0.0, rho_g * sv.volume_m3);
+  Wrench b{f, (sv.first_moment_m4 - sv.volume_m3 * body.position_m).cross(Vec3(0.0, 0.0, rho_g))};
+  // In a wave the wet volume reaches the local surface z = SWL + eta. rho g V(eta) is the
+  // long-wave limit of the total pressure (hydrostatic plus dynamic) on the wetted surface; the
+  // strip model adds the wave's dynamic pressure itself, along the axis through the end
+  // pressures and normal to it through the Froude-Krylov inertia of the wet strips, so the part
+  // of rho g V(eta) that the end pressures carry again is taken off: the hydrostatic pressure
+  // about the SWL, -rho g eta, on the waterplane cut that closes the wet volume, along the axis,
+  // -rho g eta A_wp t_z t on the cut's centroid. On a vertical member that is the whole cap
+  // (the end pressure at the keel carries the wave's heave force); on a horizontal pontoon or
+  // brace with its sections partly wet it is nothing: the wave's pressure on the wet surface
+  // near the free surface, rho g eta, is what lifts it, and no end pressure carries it.
+  // (Taking the whole cap off there, -rho g eta A_wp vertical, pushed a near-surface pontoon
+  // down by rho g eta L chord under every crest: 2 MN per 70 m pontoon at eta = 2 m.)
+  const double eta = level - env_.mean_level_m;
+  if (eta != 0.0) {
+    const WaterplaneCut wc = waterplane_cut(g, level);
+    if (wc.area_m2 > 0.0) {
+      const Vec3 fc = (-rho_g * eta * wc.area_m2 * g.t.z()) * g.t;
+      b.force_N += fc;
+      b.moment_Nm += (wc.centroid_m - body.position_m).cross(fc);
+    }
+  }
+  return b;
+}
+
 void Hull::evaluate(double t_s, const RigidMotion& body, const WaveInput& waves, const CurrentProfile& current,
                     double ramp, HullOutput& out) const {
   out.total = Wrench{};
   out.added_mass.setZero();
   const WaveKinematicsCache* cache = waves.cache;
   const WaveField* field = cache ? nullptr : waves.field;
-  const bool waves_on = cache != nullptr || (field != nullptr && !field->still());
-  const bool current_on = current.kind != CurrentKind::none;
-  const Vec3 current_dir = current.direction();
-  const std::size_t ns = strips_.size(), nm = members_.size();
-  const double rho_g = env_.density_kgm3 * env_.gravity_ms2;
-  const bool linear_hs = def_.hydrostatics == HydrostaticsModel::linear;
-  const Vec3& w_b = body.omega_rads;
-  const bool rotating = w_b.squaredNorm() > 0.0;
-  Vec6 dx = Vec6::Zero();
-  if (linear_hs) dx << body.position_m, vector_from_rotation(body.orientation);
-
-  for (std::size_t im = 0; im < nm; ++im) {
+  EvalContext c{t_s,
+                body,
+                ramp,
+                cache,
+                field,
+                cache != nullptr || (field != nullptr && !field->still()),
+                current,
+                current.kind != CurrentKind::none,
+                current.direction(),
+                body.omega_rads.squaredNorm() > 0.0,
+                def_.hydrostatics == HydrostaticsModel::linear,
+                Vec6::Zero()};
+  if (c.linear_hs) c.dx << body.position_m, vector_from_rotation(body.orientation);
+  for (std::size_t im = 0; im < members_.size(); ++im) {
     const MemberData& m = members_[im];
     MemberLoads& ml = out.members[im];
     ml = MemberLoads{};
     const MemberGeometry g = placed(m, body);
-    const double tz = g.t.z();
-
-    // Water level at this member.
-    double level = env_.mean_level_m;
-    if (waves_on) {
-      if (cache) {
-        level += ramp * cache->elevation(ns + 2 * nm + im, t_s);
-      } else {
-        const Vec3 p = body.position_m + body.orientation * m.waterline_body_m;
-        level += ramp * field->elevation(t_s, p.x(), p.y());
-        // Refine the axis/surface crossing: f(s) = z(s) - SWL - ramp eta(x(s), y(s)).
-        if (m.refine_waterline && std::abs(tz) > 1e-3) {
-          double s0 = (level - g.a_m.z()) / tz;
-          if (s0 >= -g.length_m && s0 <= 2.0 * g.length_m) {
-            auto f = [&](double s) {
-              const Vec3 q = g.a_m + s * g.t;
-              return q.z() - env_.mean_level_m - ramp * field->elevation(t_s, q.x(), q.y());
-            };
-            double f0 = f(s0);
-            double s1 = s0 - f0 / tz;
-            for (int it = 0; it < 8 && std::abs(s1 - s0) > 1e-7; ++it) {
-              const double f1 = f(s1);
-              const double slope = (f1 - f0) / (s1 - s0);
-              if (std::abs(slope) < 1e-9) break;
-              s0 = s1;
-              f0 = f1;
-              s1 -= f1 / slope;
-            }
-            level = g.a_m.z() + s1 * tz;
-          }
-        }
-      }
-    }
-    double w0, w1;
-    possibly_wet_interval(g, level, w0, w1);
-
-    if (w1 > w0) {
-      const Mat3 unit_am = unit_added_mass(m, g);
-      Vec3 f_drag = Vec3::Zero(), m_drag = Vec3::Zero(), f_in = Vec3::Zero(), m_in = Vec3::Zero();
-      StripMassMoments strip_mass;
-      for (std::size_t j = m.first_strip; j < m.first_strip + m.n_strips; ++j) {
-        if (strips_[j].s1 <= w0 || strips_[j].s0 >= w1) continue;
-        const StripWetting w = strip_wetting(g, level, strips_[j].s0, strips_[j].s1);
-        if (w.length_m <= 0.0) continue;
-        const double ds = w.length_m;
-        const PointMotion pm = point_motion(body, m.body.a_m + w.centre_s * m.body.t);
-        Vec3 uw = Vec3::Zero(), aw = Vec3::Zero();
-        if (cache) {
-          const FluidKinematics k = cache->kinematics(j, t_s);
-          uw = k.velocity_ms;
-          aw = k.acceleration_ms2;
-        } else if (waves_on) {
-          const FluidKinematics k = field->kinematics(t_s, pm.position_m);
-          uw = k.velocity_ms;
-          aw = m.maccamy_fuchs ? field->maccamy_fuchs_acceleration(t_s, pm.position_m, m.body.radius_m)
-                               : k.acceleration_ms2;
-        }
-        if (current_on) uw += current.speed(pm.position_m.z(), env_) * current_dir;
-        const Vec3 ur = ramp * uw - pm.velocity_ms;
-        aw *= ramp;
-        const Vec3 r = pm.position_m - body.position_m;
-        Vec3 fd, fi;
-        if (g.shape == MemberShape::circular) {
-          const Vec3 un = ur - ur.dot(g.t) * g.t;
-          fd = (m.drag1 * ds * un.norm()) * un;
-          fi = (m.inertia1 * ds) * (aw - aw.dot(g.t) * g.t);
-        } else {
-          const double u1 = ur.dot(g.e1), u2 = ur.dot(g.e2);
-          fd = ds * (m.drag1 * std::abs(u1) * u1 * g.e1 + m.drag2 * std::abs(u2) * u2 * g.e2);
-          fi = ds * (m.inertia1 * aw.dot(g.e1) * g.e1 + m.inertia2 * aw.dot(g.e2) * g.e2);
-        }
-        if (m.amass1 != 0.0 || m.amass2 != 0.0) {
-          strip_mass.add(ds, r);
-          if (rotating) fi -= ds * (unit_am * w_b.cross(w_b.cross(r)));
-        }
-        f_drag += fd;
-        m_drag += r.cross(fd);
-        f_in += fi;
-        m_in += r.cross(fi);
-      }
-      strip_mass.add_to(out.added_mass, unit_am);
-      // Ends.
-      for (int e = 0; e < 2; ++e) {
-        const double s = e == 0 ? 0.0 : g.length_m;
-        const EndData& ed = m.end[e];
-        if (ed.drag_coeff == 0.0 && ed.added_mass == 0.0 && ed.fk_area_m2 == 0.0) continue;
-        const double wet = section_wet_fraction(g, level, s);  // of the end's section
-        if (wet <= 0.0) continue;
-        const PointMotion pm = point_motion(body, m.body.a_m + s * m.body.t);
-        FluidKinematics k;
-        if (cache) {
-          k = cache->kinematics(ns + 2 * im + e, t_s);
-        } else if (waves_on) {
-          k = field->kinematics(t_s, pm.position_m);
-        }
-        Vec3 uw = k.velocity_ms;
-        if (current_on) uw += current.speed(pm.position_m.z(), env_) * current_dir;
-        const double uax = (ramp * uw - pm.velocity_ms).dot(g.t);
-        const Vec3 r = pm.position_m - body.position_m;
-        const Vec3 fd = (wet * ed.drag_coeff * std::abs(uax) * uax) * g.t;
-        // Froude-Krylov end pressure, plus the diffraction share of the axial added mass (the
-        // fluid's acceleration acting on it, as HydroDyn's end loads: AM_End times the fluid
-        // acceleration).
-        const double a_centripetal = rotating ? w_b.cross(w_b.cross(r)).dot(g.t) : 0.0;
-        const Vec3 fi = wet *
-                        ((e == 0 ? 1.0 : -1.0) * ed.fk_area_m2 * ramp * k.dynamic_pressure_Pa +
-                         ed.added_mass * (ramp * k.acceleration_ms2.dot(g.t) - a_centripetal)) *
-                        g.t;
-        f_drag += fd;
-        m_drag += r.cross(fd);
-        f_in += fi;
-        m_in += r.cross(fi);
-        if (ed.added_mass != 0.0) add_point_mass(out.added_mass, wet * ed.added_mass * g.t * g.t.transpose(), r);
-      }
-      ml.drag = {f_drag, m_drag};
-      ml.inertia = {f_in, m_in};
-    }
-
-    // Buoyancy.
-    if (linear_hs) {
-      ml.buoyancy = wrench_from_vector(m.f0 - m.k0 * dx);
-    } else if (!m.flooded) {
-      const SubmergedVolume sv = submerged_volume(g, level);
-      const Vec3 f(0.0, 0.0, rho_g * sv.volume_m3);
-      ml.buoyancy = {f, (sv.first_moment_m4 - sv.volume_m3 * body.position_m).cross(Vec3(0.0, 0.0, rho_g))};
-      // In a wave the wet volume reaches the local surface z = SWL + eta. rho g V(eta) is the
-      // long-wave limit of the total pressure (hydrostatic plus dynamic) on the wetted surface; the
-      // strip model adds the wave's dynamic pressure itself, along the axis through the end
-      // pressures and normal to it through the Froude-Krylov inertia of the wet strips, so the part
-      // of rho g V(eta) that the end pressures carry again is taken off: the hydrostatic pressure
-      // about the SWL, -rho g eta, on the waterplane cut that closes the wet volume, along the axis,
-      // -rho g eta A_wp t_z t on the cut's centroid. On a vertical member that is the whole cap
-      // (the end pressure at the keel carries the wave's heave force); on a horizontal pontoon or
-      // brace with its sections partly wet it is nothing: the wave's pressure on the wet surface
-      // near the free surface, rho g eta, is what lifts it, and no end pressure carries it.
-      // (Taking the whole cap off there, -rho g eta A_wp vertical, pushed a near-surface pontoon
-      // down by rho g eta L chord under every crest: 2 MN per 70 m pontoon at eta = 2 m.)
-      const double eta = level - env_.mean_level_m;
-      if (eta != 0.0) {
-        const WaterplaneCut wc = waterplane_cut(g, level);
-        if (wc.area_m2 > 0.0) {
-          const Vec3 fc = (-rho_g * eta * wc.area_m2 * g.t.z()) * g.t;
-          ml.buoyancy.force_N += fc;
-          ml.buoyancy.moment_Nm += (wc.centroid_m - body.position_m).cross(fc);
-        }
-      }
-    }
+    const double level = member_level(m, g, im, c);
+    member_flow_loads(m, g, im, level, c, ml, out.added_mass);
+    ml.buoyancy = member_buoyancy_in(m, g, level, c);
     out.total += ml.drag;
     out.total += ml.inertia;
     out.total += ml.buoyancy;

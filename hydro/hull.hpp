@@ -130,6 +130,16 @@ class Hull {
   };
 
   MemberGeometry placed(const MemberData& m, const RigidMotion& pose) const;
+  /// The parts of evaluate(), member by member (EvalContext: the sea, the current and the body
+  /// of this evaluation, defined in hull.cpp).
+  struct EvalContext;
+  /// The water level at member `im` (the cached or exact surface elevation at its waterline).
+  double member_level(const MemberData& m, const MemberGeometry& g, std::size_t im, const EvalContext& c) const;
+  /// Drag and inertia of the wet strips and ends below `level`; their added mass into `added_mass`.
+  void member_flow_loads(const MemberData& m, const MemberGeometry& g, std::size_t im, double level,
+                         const EvalContext& c, MemberLoads& ml, Mat6& added_mass) const;
+  /// Buoyancy of the member's wet volume below `level` (or the linear hydrostatics).
+  Wrench member_buoyancy_in(const MemberData& m, const MemberGeometry& g, double level, const EvalContext& c) const;
   /// A strip's transverse added-mass tensor per unit length at the placed geometry g [kg/m].
   static Mat3 unit_added_mass(const MemberData& m, const MemberGeometry& g);
   /// The buoyancy stiffness (linearise's) of members [first, last) alone, about the pose.

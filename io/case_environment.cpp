@@ -132,7 +132,7 @@ hydro::WaveSystem read_wave_system(const Node& w, double depth) {
     s.height_m = w.positive("hs");
     s.period_s = w.positive("tp");
     if (type == "jonswap") {
-      s.gamma = w.number("gamma", 0.0);
+      s.gamma = w.has("gamma") ? w.number("gamma") : 0.0;  // 0: from Hs and Tp (not written back by check --print)
       if (w.has("gamma") && !(s.gamma >= 1.0 && s.gamma <= 10.0)) w.error_at("gamma", "must be in [1, 10]");
     } else {
       s.gamma = 1.0;

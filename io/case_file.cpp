@@ -79,7 +79,17 @@ LoadedCase load_text(const std::string& text, const std::string& name, const std
       if (!in_file_section(o)) apply_override(root, o, 0);
   ErrorList errs;
   auto file = std::make_shared<const std::string>(name);
-  Node top(root, "", file, &errs);
+  LoadedCase out;
+  // Messages about what an override set blame the --set argument, not a line of the file.
+  for (const Override& o : ovr) {
+    std::string kp;
+    for (const std::string& k : o.keys) {
+      const bool index = !k.empty() && k.find_first_not_of("0123456789") == std::string::npos && !kp.empty();
+      kp += index ? "[" + k + "]" : (kp.empty() ? "" : ".") + k;
+    }
+    out.resolved.add_override(kp, o.text);
+  }
+  Node top(root, "", file, &errs, &out.resolved);
   if (!root.IsMap()) throw InputError(name + ": a case file is a YAML mapping with sections environment, platform, ...");
   top.allow_only({"fowtsim", "title", "environment", "wind", "platform", "tower", "rotor", "mooring", "flooding", "simulation", "outputs", "linear", "stability"});
   if (!top.has("fowtsim")) {
@@ -91,7 +101,6 @@ LoadedCase load_text(const std::string& text, const std::string& name, const std
       top.error_at("fowtsim", "format version " + std::to_string(v) + " is not supported by this build (reads " +
                                   std::to_string(kCaseFormatVersion) + "); see docs/case_format.md for the changes");
   }
-  LoadedCase out;
   out.path = name;
   out.content_hash = fnv1a_hex(text);
   for (const std::string& r : overrides) out.content_hash = fnv1a_hex(out.content_hash + "\n--set " + r);
@@ -141,7 +150,7 @@ LoadedCase load_text(const std::string& text, const std::string& name, const std
       if (o.keys[0] == key && o.keys.size() > 1) apply_override(doc, o, 1);
     keep.push_back(std::make_shared<const std::string>(sub.string()));
     out.content_hash = fnv1a_hex(out.content_hash + ss.str());
-    Node n(doc, key, keep.back(), &errs);
+    Node n(doc, key, keep.back(), &errs, &out.resolved);
     if (!here.empty()) n.set_key_files(std::move(here));
     return n;
   };

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "coupling/system_definition.hpp"
+#include "io/case_resolution.hpp"
 
 namespace fowt::io {
 
@@ -22,6 +23,8 @@ struct LoadedCase {
   std::vector<std::string> warnings;
   /// What an imported OpenFAST deck approximates (`--allow ...`, io/openfast_deck.hpp), for the run summary.
   std::vector<std::string> approximations;
+  /// Every value read, given or defaulted, with where it came from (`fowtsim check --print`).
+  Resolution resolved;
 };
 
 /// Reads and validates a case file. Throws InputError listing every problem found.

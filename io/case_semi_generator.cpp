@@ -75,6 +75,7 @@ bool read_offset_columns(const Node& oc, SemiParameters& p, double depth_m) {
       oc.error_at("draft", "the keel at z = " + format_number(-*p.draft_m) + " m lies at or below the seabed (water depth " +
                                format_number(depth_m) + " m)");
   } else {
+    oc.note("draft");
     p.draft_m.reset();
   }
   if (oc.has("freeboard") == oc.has("height"))

@@ -238,16 +238,19 @@ aero::WindDefinition read_turbulent(const Node& n, const TurbineContext* ctx) {
   } else if (n.has("turbulence_class")) {
     (void)n.choice("turbulence_class", {"A", "B", "C"}, "B");
   }
-  const double etm_c = n.positive("etm_c_mps", 2.0);
+  // Keys that go with one model only are read (and written back by check --print) with it.
+  const double etm_c = n.has("etm_c_mps") || m == aero::IecTurbulenceModel::etm ? n.positive("etm_c_mps", 2.0) : 2.0;
   if (n.has("etm_c_mps") && m != aero::IecTurbulenceModel::etm) n.error_at("etm_c_mps", "goes with turbulence_model ETM only");
   s.profile = n.choice("profile", {"power_law", "log"}, "power_law") == "log" ? aero::MeanProfileKind::log
                                                                               : aero::MeanProfileKind::power_law;
-  s.shear_exponent = n.number("shear_exponent", ewm ? 0.11 : 0.2);  // IEC 6.3.1.2 NWP; 6.3.2.1 EWM
+  const double alpha0 = ewm ? 0.11 : 0.2;  // IEC 6.3.1.2 NWP; 6.3.2.1 EWM
+  s.shear_exponent =
+      n.has("shear_exponent") || s.profile != aero::MeanProfileKind::log ? n.number("shear_exponent", alpha0) : alpha0;
   if (!(s.shear_exponent >= 0.0 && s.shear_exponent <= 1.0) && !std::isnan(s.shear_exponent))
     n.error_at("shear_exponent", "must be in [0, 1] (0.2 IEC 61400-1 normal profile, 0.14 offshore, 0.11 EWM)");
   if (n.has("shear_exponent") && s.profile == aero::MeanProfileKind::log)
     n.error_at("shear_exponent", "goes with profile power_law; the log profile takes roughness_m");
-  s.roughness_m = n.positive("roughness_m", 0.03);
+  s.roughness_m = n.has("roughness_m") || s.profile == aero::MeanProfileKind::log ? n.positive("roughness_m", 0.03) : 0.03;
   if (n.has("roughness_m") && s.profile != aero::MeanProfileKind::log) n.error_at("roughness_m", "goes with profile: log");
   s.coherence_cutoff = n.positive("coherence_cutoff", 1e-4);
   if (!(s.coherence_cutoff < 0.1)) n.error_at("coherence_cutoff", "must be in (0, 0.1)");

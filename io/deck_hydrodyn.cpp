@@ -142,16 +142,11 @@ void map_second_order(const DeckFile& hd, const std::filesystem::path& root, Con
   c.out.add("platform_additional", l);
 }
 
-void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
-  auto H = [&](const std::string& l) { c.out.add("hull", l); };
-  const double rho = fst.number("WtrDens");
-  const long potmod = hd.integer("PotMod");
-  if (potmod < 0 || potmod > 2) hd.fail(hd.get("PotMod").line, "PotMod", "expected 0, 1 or 2, got " + std::to_string(potmod));
-  if (potmod == 2) c.refuse(hd.get("PotMod"), "FIT (PotMod 2) is not supported");
-  const bool pf = potmod == 1 && !c.opt.hydro_strip;
-  if (potmod == 1 && c.opt.hydro_strip)
-    c.notes.push_back(hd.get("PotMod").where() + " = 1: --hydro strip: strip theory on the members with the deck's coefficients, no WAMIT data");
+namespace {
 
+/// `hull.model`: potential flow from the WAMIT files (PotMod 1) or strip theory.
+void map_hull_model(const DeckFile& hd, bool pf, Context& c) {
+  auto H = [&](const std::string& l) { c.out.add("hull", l); };
   if (pf) {
     if (hd.integer("NBody") != 1) c.refuse(hd.get("NBody"), "only one WAMIT body is supported");
     for (const char* k : {"PtfmRefxt", "PtfmRefyt", "PtfmRefzt", "PtfmRefztRot", "PtfmCOBxt", "PtfmCOByt"})
@@ -200,46 +195,67 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
   } else {
     H("    model: strip" + src(hd.get("PotMod")));
   }
+}
 
-  // Additional preload, stiffness and damping (rows of 6).
-  {
-    std::vector<std::string> add;
-    auto matrix = [&](const char* key, const char* yk, int ncols) {
-      if (!hd.has(key)) return;
-      const DeckValue v = hd.get(key);
-      std::vector<std::vector<std::string>> rows = {v.values};
-      for (const auto& r : hd.rows(key, 5, 0)) rows.push_back(r.second);
-      bool nonzero = false;
-      std::string m = "[";
-      for (std::size_t i = 0; i < 6; ++i) {
-        if (static_cast<int>(rows[i].size()) < ncols) hd.fail(v.line + static_cast<int>(i), key, "expected " + std::to_string(ncols) + " numbers on the line");
-        std::string r = ncols == 1 ? "" : "[";
-        for (int j = 0; j < ncols; ++j) {
-          double x = 0;
-          if (!openfast_text::parse_double(rows[i][static_cast<std::size_t>(j)], x)) hd.fail(v.line + static_cast<int>(i), key, "expected a finite number, got '" + rows[i][static_cast<std::size_t>(j)] + "'");
-          nonzero = nonzero || x != 0.0;
-          r += (j ? ", " : "") + num(x);
-        }
-        m += (i ? ", " : "") + r + (ncols == 1 ? "" : "]");
+/// Additional preload, stiffness and damping (rows of 6): `platform.additional`.
+void map_additional(const DeckFile& hd, Context& c) {
+  std::vector<std::string> add;
+  auto matrix = [&](const char* key, const char* yk, int ncols) {
+    if (!hd.has(key)) return;
+    const DeckValue v = hd.get(key);
+    std::vector<std::vector<std::string>> rows = {v.values};
+    for (const auto& r : hd.rows(key, 5, 0)) rows.push_back(r.second);
+    bool nonzero = false;
+    std::string m = "[";
+    for (std::size_t i = 0; i < 6; ++i) {
+      if (static_cast<int>(rows[i].size()) < ncols) hd.fail(v.line + static_cast<int>(i), key, "expected " + std::to_string(ncols) + " numbers on the line");
+      std::string r = ncols == 1 ? "" : "[";
+      for (int j = 0; j < ncols; ++j) {
+        double x = 0;
+        if (!openfast_text::parse_double(rows[i][static_cast<std::size_t>(j)], x)) hd.fail(v.line + static_cast<int>(i), key, "expected a finite number, got '" + rows[i][static_cast<std::size_t>(j)] + "'");
+        nonzero = nonzero || x != 0.0;
+        r += (j ? ", " : "") + num(x);
       }
-      if (nonzero) add.push_back("      " + std::string(yk) + ": " + m + "]" + src(v));
-    };
-    matrix("AddF0", "preload", 1);
-    matrix("AddCLin", "stiffness", 6);
-    matrix("AddBLin", "damping", 6);
-    matrix("AddBQuad", "quadratic_damping", 6);
-    if (!add.empty()) {
-      c.out.add("platform_additional", "  additional:");
-      for (const std::string& l : add) c.out.add("platform_additional", l);
+      m += (i ? ", " : "") + r + (ncols == 1 ? "" : "]");
     }
+    if (nonzero) add.push_back("      " + std::string(yk) + ": " + m + "]" + src(v));
+  };
+  matrix("AddF0", "preload", 1);
+  matrix("AddCLin", "stiffness", 6);
+  matrix("AddBLin", "damping", 6);
+  matrix("AddBQuad", "quadratic_damping", 6);
+  if (!add.empty()) {
+    c.out.add("platform_additional", "  additional:");
+    for (const std::string& l : add) c.out.add("platform_additional", l);
   }
+}
 
-  // Coefficients.
-  const Table ax = table(hd, "NAxCoef", 0);
+/// The member tables of a HydroDyn file: axial coefficients, joints, property sets, coefficients, members.
+struct MemberTables {
+  Table ax;
   std::map<long, std::size_t> axrow;
-  for (std::size_t r = 0; r < ax.rows.size(); ++r) axrow[ax.id(r, "AxCoefID")] = r;
-  const Table jt = table(hd, "NJoints", 0);
+  Table jt;
   std::map<long, Joint> joints;
+  bool v5 = false;
+  Table ps;
+  std::map<long, std::pair<double, double>> props;
+  std::vector<std::pair<int, std::vector<std::string>>> simple;
+  std::string coef_key;
+  Table mc;
+  std::map<long, std::size_t> mcrow;
+  Table mt;
+  std::map<long, std::size_t> mrow;
+};
+
+MemberTables read_member_tables(const DeckFile& hd, Context& c) {
+  MemberTables t;
+  t.ax = table(hd, "NAxCoef", 0);
+  Table& ax = t.ax;
+  std::map<long, std::size_t>& axrow = t.axrow;
+  for (std::size_t r = 0; r < ax.rows.size(); ++r) axrow[ax.id(r, "AxCoefID")] = r;
+  t.jt = table(hd, "NJoints", 0);
+  const Table& jt = t.jt;
+  std::map<long, Joint>& joints = t.joints;
   for (std::size_t r = 0; r < jt.rows.size(); ++r) {
     const long id = jt.id(r, "JointID");
     if (joints.count(id)) hd.fail(jt.rows[r].first, "NJoints", "JointID " + std::to_string(id) + " given twice");
@@ -250,26 +266,44 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
   }
   // v5.0 splits the property sets and coefficient tables into cylindrical and rectangular ones
   // (NPropSetsCyl / NPropSetsRec, "SIMPLE CYLINDRICAL-MEMBER ...", NCoefMembersCyl); v3.5-v4 have one.
-  const bool v5 = hd.has("NPropSetsCyl");
+  t.v5 = hd.has("NPropSetsCyl");
+  const bool v5 = t.v5;
   if (v5 && hd.has("NPropSetsRec") && hd.integer("NPropSetsRec") != 0) c.refuse(hd.get("NPropSetsRec"), "rectangular members are not mapped yet");
-  const Table ps = table(hd, v5 ? "NPropSetsCyl" : "NPropSets", 0);
-  std::map<long, std::pair<double, double>> props;
+  t.ps = table(hd, v5 ? "NPropSetsCyl" : "NPropSets", 0);
+  const Table& ps = t.ps;
+  std::map<long, std::pair<double, double>>& props = t.props;
   for (std::size_t r = 0; r < ps.rows.size(); ++r) {
     const double d = ps.number(r, "PropD"), t = ps.number(r, "PropThck");
     if (!(d > 0)) hd.fail(ps.rows[r].first, "PropD", "expected > 0 m");
     props[ps.id(r, "PropSetID")] = {d, t};
   }
-  const auto simple = hd.section(v5 ? "SIMPLE CYLINDRICAL-MEMBER" : "SIMPLE HYDRODYNAMIC", 2);
-  if (simple.empty()) hd.fail(0, v5 ? "SIMPLE CYLINDRICAL-MEMBER HYDRODYNAMIC COEFFICIENTS" : "SIMPLE HYDRODYNAMIC COEFFICIENTS", "no row of coefficients");
-  const std::string coef_key = v5 ? "NCoefMembersCyl" : "NCoefMembers";
-  const Table mc = table(hd, coef_key, 0);
-  std::map<long, std::size_t> mcrow;
+  t.simple = hd.section(v5 ? "SIMPLE CYLINDRICAL-MEMBER" : "SIMPLE HYDRODYNAMIC", 2);
+  if (t.simple.empty()) hd.fail(0, v5 ? "SIMPLE CYLINDRICAL-MEMBER HYDRODYNAMIC COEFFICIENTS" : "SIMPLE HYDRODYNAMIC COEFFICIENTS", "no row of coefficients");
+  t.coef_key = v5 ? "NCoefMembersCyl" : "NCoefMembers";
+  t.mc = table(hd, t.coef_key, 0);
+  const Table& mc = t.mc;
+  std::map<long, std::size_t>& mcrow = t.mcrow;
   for (std::size_t r = 0; r < mc.rows.size(); ++r) mcrow[mc.id(r, "MemberID")] = r;
   if (hd.has("NMGDepths") && hd.integer("NMGDepths") != 0) c.refuse(hd.get("NMGDepths"), "marine growth is not supported");
+  t.mt = table(hd, "NMembers", 0);
+  return t;
+}
 
-  // Members.
-  const Table mt = table(hd, "NMembers", 0);
-  std::map<long, std::size_t> mrow;
+/// `hull.members`: one per member of the NMembers table (a tapered one in pieces), with its joints'
+/// axial coefficients.
+void map_members(const DeckFile& hd, MemberTables& t, bool pf, Context& c) {
+  auto H = [&](const std::string& l) { c.out.add("hull", l); };
+  const Table& mt = t.mt;
+  std::map<long, std::size_t>& mrow = t.mrow;
+  std::map<long, std::size_t>& axrow = t.axrow;
+  std::map<long, Joint>& joints = t.joints;
+  std::map<long, std::pair<double, double>>& props = t.props;
+  std::map<long, std::size_t>& mcrow = t.mcrow;
+  const Table& ax = t.ax;
+  const Table& mc = t.mc;
+  const auto& simple = t.simple;
+  const std::string& coef_key = t.coef_key;
+  const bool v5 = t.v5;
   std::set<std::string> names;
   std::map<long, int> joint_uses;
   for (std::size_t r = 0; r < mt.rows.size(); ++r) {
@@ -358,9 +392,15 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
                               "; axial cd = AxCd / 2" + (pieces > 1 ? "; tapered: mid-length diameter" : "") + ")"));
     }
   }
+}
 
-  // Filled members: their water as rigid masses (a cylinder of the inner diameter from the lower
-  // end up to FillFSLoc), as HydroDyn's ballast.
+/// Filled members: their water as rigid masses (a cylinder of the inner diameter from the lower
+/// end up to FillFSLoc), as HydroDyn's ballast.
+void map_fill_groups(const DeckFile& hd, MemberTables& t, double rho, Context& c) {
+  const Table& mt = t.mt;
+  std::map<long, std::size_t>& mrow = t.mrow;
+  std::map<long, Joint>& joints = t.joints;
+  std::map<long, std::pair<double, double>>& props = t.props;
   const Table fg = table(hd, "NFillGroups", 0);
   for (std::size_t r = 0; r < fg.rows.size(); ++r) {
     const auto& row = fg.rows[r];
@@ -394,6 +434,24 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
                                                                       num(zhi) + " - " + num(zlo) + "), member :" + std::to_string(mt.rows[k].first)));
     }
   }
+}
+
+}  // namespace
+
+void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
+  const double rho = fst.number("WtrDens");
+  const long potmod = hd.integer("PotMod");
+  if (potmod < 0 || potmod > 2) hd.fail(hd.get("PotMod").line, "PotMod", "expected 0, 1 or 2, got " + std::to_string(potmod));
+  if (potmod == 2) c.refuse(hd.get("PotMod"), "FIT (PotMod 2) is not supported");
+  const bool pf = potmod == 1 && !c.opt.hydro_strip;
+  if (potmod == 1 && c.opt.hydro_strip)
+    c.notes.push_back(hd.get("PotMod").where() + " = 1: --hydro strip: strip theory on the members with the deck's coefficients, no WAMIT data");
+
+  map_hull_model(hd, pf, c);
+  map_additional(hd, c);
+  MemberTables t = read_member_tables(hd, c);
+  map_members(hd, t, pf, c);
+  map_fill_groups(hd, t, rho, c);
   for (const auto& row : hd.section("OUTPUT CHANNELS", 0))
     for (const std::string& n : row.second) c.out.add("channels", n + "|" + hd.name());
 }

@@ -41,17 +41,24 @@ std::string Node::where(const YAML::Node& n) const {
   return s;
 }
 
+std::string Node::set_by(const std::string& key_path) const {
+  return resolution_ ? resolution_->override_for(key_path) : std::string();
+}
+
 void Node::error(const std::string& what) const {
-  errors_->add(where(node_) + ": " + (path_.empty() ? "(top level)" : path_) + ": " + what);
+  if (errors_->explained(path_)) return;
+  const std::string by = set_by(path_);
+  errors_->add((by.empty() ? where(node_) : by) + ": " + (path_.empty() ? "(top level)" : path_) + ": " + what);
 }
 
 void Node::error_at(const std::string& key, const std::string& what) const {
-  YAML::Node c;
-  if (node_.IsMap() && node_[key]) c = node_[key];
-  errors_->add(where(c, key) + ": " + key_path(key) + ": " + what);
+  if (errors_->explained(key_path(key))) return;
+  errors_->add(location(key) + ": " + key_path(key) + ": " + what);
 }
 
 std::string Node::location(const std::string& key) const {
+  const std::string by = set_by(key_path(key));
+  if (!by.empty()) return by;
   YAML::Node c;
   if (node_.IsMap() && node_[key]) c = node_[key];
   return where(c, key);
@@ -62,14 +69,14 @@ bool Node::has(const std::string& key) const { return node_.IsMap() && node_[key
 Node Node::child(const std::string& key) const {
   if (!has(key)) {
     error_at(key, "missing (required)");
-    return Node(YAML::Node(), key_path(key), file_for(key), errors_);
+    return Node(YAML::Node(), key_path(key), file_for(key), errors_, resolution_);
   }
-  return Node(node_[key], key_path(key), file_for(key), errors_);
+  return Node(node_[key], key_path(key), file_for(key), errors_, resolution_);
 }
 
 std::optional<Node> Node::optional_child(const std::string& key) const {
   if (!has(key)) return std::nullopt;
-  return Node(node_[key], key_path(key), file_for(key), errors_);
+  return Node(node_[key], key_path(key), file_for(key), errors_, resolution_);
 }
 
 std::vector<Node> Node::sequence() const {
@@ -78,8 +85,10 @@ std::vector<Node> Node::sequence() const {
     if (node_) error("expected a list");
     return out;
   }
+  // An empty list is a value too (its elements record themselves).
+  if (node_.size() == 0 && resolution_) resolution_->add(path_, node_, where(node_));
   for (std::size_t i = 0; i < node_.size(); ++i)
-    out.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", file_, errors_);
+    out.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", file_, errors_, resolution_);
   return out;
 }
 
@@ -106,11 +115,14 @@ double Node::number(const std::string& key) const {
     error_at(key, "missing (required number)");
     return std::nan("");
   }
+  note(key);
   return to_number(node_[key], key);
 }
 
 double Node::number(const std::string& key, double fallback) const {
-  return has(key) ? to_number(node_[key], key) : fallback;
+  if (has(key)) return number(key);
+  note_default(key, yaml_number(fallback));
+  return fallback;
 }
 
 double Node::positive(const std::string& key) const {
@@ -120,13 +132,21 @@ double Node::positive(const std::string& key) const {
 }
 
 double Node::positive(const std::string& key, double fallback) const {
-  const double x = number(key, fallback);
+  if (!has(key)) {
+    if (fallback > 0.0) note_default(key, yaml_number(fallback));  // else "not given": not written back
+    return fallback;
+  }
+  const double x = number(key);
   if (!std::isnan(x) && !(x > 0.0)) error_at(key, "must be > 0, got " + format_number(x));
   return x;
 }
 
 double Node::non_negative(const std::string& key, double fallback) const {
-  const double x = number(key, fallback);
+  if (!has(key)) {
+    if (fallback >= 0.0) note_default(key, yaml_number(fallback));
+    return fallback;
+  }
+  const double x = number(key);
   if (!std::isnan(x) && x < 0.0) error_at(key, "must be >= 0, got " + format_number(x));
   return x;
 }
@@ -163,7 +183,11 @@ IntRead read_integer(std::string s, T lo, T hi, T& v) {
 
 template <class T>
 T Node::to_integer(const std::string& key, T fallback, T lo, T hi) const {
-  if (!has(key)) return fallback;
+  if (!has(key)) {
+    if (fallback >= lo && fallback <= hi) note_default(key, YAML::Node(std::to_string(fallback)));
+    return fallback;
+  }
+  note(key);
   const YAML::Node n = node_[key];
   if (!n.IsScalar()) {
     error_at(key, "expected an integer");
@@ -196,7 +220,11 @@ std::uint64_t Node::unsigned_integer(const std::string& key, std::uint64_t fallb
 }
 
 bool Node::boolean(const std::string& key, bool fallback) const {
-  if (!has(key)) return fallback;
+  if (!has(key)) {
+    note_default(key, YAML::Node(fallback ? "true" : "false"));
+    return fallback;
+  }
+  note(key);
   try {
     return node_[key].as<bool>();
   } catch (const YAML::Exception&) {
@@ -214,11 +242,14 @@ std::string Node::text(const std::string& key) const {
     error_at(key, "expected a text value");
     return {};
   }
+  note(key);
   return node_[key].Scalar();
 }
 
 std::string Node::text(const std::string& key, const std::string& fallback) const {
-  return has(key) ? text(key) : fallback;
+  if (has(key)) return text(key);
+  note_default(key, YAML::Node(fallback));
+  return fallback;
 }
 
 std::string Node::choice(const std::string& key, const std::vector<std::string>& choices,
@@ -230,6 +261,8 @@ std::string Node::choice(const std::string& key, const std::vector<std::string>&
   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
   const std::string near = closest(v, choices);
   error_at(key, "unknown value '" + v + "'; expected one of: " + list + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  // A kind given wrongly: the reader goes on with a fallback kind, whose keys are not the user's.
+  if ((key == "type" || key == "model") && !path_.empty()) errors_->explain(path_, true);
   return fallback.empty() ? choices.front() : fallback;
 }
 
@@ -244,6 +277,7 @@ std::vector<double> Node::numbers(const std::string& key) const {
     error_at(key, "expected a list of numbers");
     return out;
   }
+  note(key);
   for (std::size_t i = 0; i < n.size(); ++i) out.push_back(to_number(n[i], key + "[" + std::to_string(i) + "]"));
   return out;
 }
@@ -256,6 +290,7 @@ std::vector<std::string> Node::texts(const std::string& key) const {
     error_at(key, "expected a list of names");
     return out;
   }
+  note(key);
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsScalar()) error_at(key, "expected a list of names");
     else out.push_back(n[i].Scalar());
@@ -272,7 +307,15 @@ Vec3 Node::vec3(const std::string& key) const {
   return {v[0], v[1], v[2]};
 }
 
-Vec3 Node::vec3(const std::string& key, const Vec3& fallback) const { return has(key) ? vec3(key) : fallback; }
+Vec3 Node::vec3(const std::string& key, const Vec3& fallback) const {
+  if (has(key)) return vec3(key);
+  if (fallback.allFinite()) {
+    YAML::Node v(YAML::NodeType::Sequence);
+    for (int i = 0; i < 3; ++i) v.push_back(yaml_number(fallback(i)));
+    note_default(key, v);
+  }
+  return fallback;
+}
 
 Mat6 Node::mat6(const std::string& key) const {
   Mat6 m = Mat6::Zero();
@@ -285,6 +328,7 @@ Mat6 Node::mat6(const std::string& key) const {
     error_at(key, "expected 6 rows of 6 numbers");
     return m;
   }
+  note(key);
   for (std::size_t i = 0; i < 6; ++i) {
     if (!n[i].IsSequence() || n[i].size() != 6) {
       error_at(key, "row " + std::to_string(i + 1) + ": expected 6 numbers");
@@ -311,21 +355,46 @@ void Node::allow_only(const std::vector<std::string>& known) const {
     }
     const std::string k = kv.first.Scalar();
     // yaml-cpp keeps both entries of a repeated key and lookups see only the first: say so.
+    const std::string at = set_by(key_path(k)).empty() ? where(kv.first, k) : set_by(key_path(k));
     if (!seen.insert(k).second) {
-      errors_->add(where(kv.first, k) + ": " + key_path(k) + ": given twice; keep one");
+      errors_->add(at + ": " + key_path(k) + ": given twice; keep one");
       continue;
     }
     if (std::find(known.begin(), known.end(), k) != known.end()) continue;
+    if (errors_->explained(key_path(k))) continue;
     const std::string near = closest(k, known);
-    errors_->add(where(kv.first, k) + ": " + key_path(k) + ": unknown key" +
-                 (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    errors_->add(at + ": " + key_path(k) + ": unknown key" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    // The key meant is then not also "missing".
+    if (!near.empty() && !has(near)) errors_->explain(key_path(near), false);
   }
 }
 
 std::string Node::relative_to_file(const std::string& p) const {
   const std::filesystem::path q(p);
-  if (q.is_absolute()) return p;
-  return (std::filesystem::path(*file_).parent_path() / q).string();
+  const std::string r = q.is_absolute() ? p : (std::filesystem::path(*file_).parent_path() / q).string();
+  if (resolution_) {
+    const std::string at = resolution_->find_text(path_, p);
+    if (!at.empty()) resolution_->mark_path(at, std::filesystem::absolute(r).lexically_normal().string());
+  }
+  return r;
+}
+
+void Node::note(const std::string& key) const {
+  if (resolution_ && node_.IsMap() && node_[key]) resolution_->add(key_path(key), node_[key], location(key));
+}
+
+void Node::note_default(const std::string& key, const YAML::Node& value) const {
+  // A fallback that is no value (NaN, an empty text: "not given") is not written back.
+  if (!resolution_ || !value || (value.IsScalar() && (value.Scalar().empty() || value.Scalar() == "nan")))
+    return;
+  resolution_->add(key_path(key), value, "default");
+}
+
+YAML::Node yaml_number(double x) {
+  if (!std::isfinite(x)) return YAML::Node("nan");
+  char b[64];
+  const auto [end, ec] = std::to_chars(b, b + sizeof b, x);
+  return YAML::Node(std::string(b, ec == std::errc() ? end : b));
 }
 
 }  // namespace fowt::io

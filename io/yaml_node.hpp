@@ -15,13 +15,17 @@
 #include "core/error.hpp"
 #include "core/suggest.hpp"
 #include "core/types.hpp"
+#include "io/case_resolution.hpp"
 
 namespace fowt::io {
 
 class Node {
  public:
-  Node(YAML::Node node, std::string path, std::shared_ptr<const std::string> file, ErrorList* errors)
-      : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)), errors_(errors) {}
+  /// `resolution` (may be null): every value read through this node and its children is recorded
+  /// there, given or defaulted (io/case_resolution.hpp).
+  Node(YAML::Node node, std::string path, std::shared_ptr<const std::string> file, ErrorList* errors,
+       Resolution* resolution = nullptr)
+      : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)), errors_(errors), resolution_(resolution) {}
 
   bool has(const std::string& key) const;
   /// Child node (a missing child is an error, reported once, and an empty node is returned).
@@ -66,9 +70,15 @@ class Node {
   const std::string& path() const { return path_; }
   /// "FILE:LINE" of the child `key` (of this node if it has none), as messages give it.
   std::string location(const std::string& key) const;
-  /// The YAML file this node came from, and a path given in it resolved against that file's folder.
+  /// The YAML file this node came from, and a path given in it resolved against that file's folder
+  /// (the resolved case records it as a data-file path).
   const std::string& file() const { return *file_; }
   std::string relative_to_file(const std::string& p) const;
+  /// Records the child `key` as given, whole (for readers that take a value apart themselves).
+  void note(const std::string& key) const;
+  /// Records `value` as the default the reader used for the absent `key`.
+  void note_default(const std::string& key, const YAML::Node& value) const;
+  Resolution* resolution() const { return resolution_; }
   std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const YAML::Node& raw() const { return node_; }
   ErrorList* errors() const { return errors_; }
@@ -81,6 +91,8 @@ class Node {
 
  private:
   std::string where(const YAML::Node& n) const;
+  /// "--set TEXT" if an override set `key_path` (or a key above it), else "".
+  std::string set_by(const std::string& key_path) const;
   std::string where(const YAML::Node& n, const std::string& key) const;
   const std::shared_ptr<const std::string>& file_for(const std::string& key) const;
   double to_number(const YAML::Node& n, const std::string& key) const;
@@ -91,8 +103,12 @@ class Node {
   std::string path_;
   std::shared_ptr<const std::string> file_;
   ErrorList* errors_;
+  Resolution* resolution_ = nullptr;
   std::shared_ptr<const KeyFiles> key_files_;
 };
+
+/// A number as a YAML scalar, in the shortest form that reads back to the same double.
+YAML::Node yaml_number(double x);
 
 using fowt::closest;  // "did you mean": core/suggest.hpp
 

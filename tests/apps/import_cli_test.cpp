@@ -67,3 +67,23 @@ TEST(ImportCli, RefusedWithoutTheFlagsExit2) {
   EXPECT_NE(slurp(d / "log4").find("/nonexistent/x.fst"), std::string::npos);
   fs::remove_all(d);
 }
+
+TEST(ImportCli, CheckPrintOfADeckRunsAsTheDeck) {
+  // `check DECK.fst --print -o DIR` writes the imported case resolved; run from DIR it gives the
+  // deck's own rows (the same model, its data files found from DIR).
+  const fs::path d = fresh_temp_dir("fowt_import_pr");
+  fs::create_directories(d / "a");
+  fs::create_directories(d / "b");
+  const std::string set = " --set simulation.t_end=2 -q";
+  ASSERT_EQ(WEXITSTATUS(run_cli("check " + kFst.string() + " --print -o " + d.string() + " " + kAllow)), 0);
+  const fs::path y = d / "5MW_OC4Semi_WSt_WavesWN.resolved.yaml";
+  ASSERT_TRUE(fs::exists(y));
+  EXPECT_NE(slurp(y).find("# default"), std::string::npos);
+  ASSERT_EQ(WEXITSTATUS(run_cli("run " + y.string() + " -o " + (d / "a").string() + set, "", (d / "log").string())), 0)
+      << slurp(d / "log");
+  ASSERT_EQ(WEXITSTATUS(run_cli("run " + kFst.string() + " -o " + (d / "b").string() + set + " " + kAllow)), 0);
+  const std::string ra = rows(d / "a" / "5MW_OC4Semi_WSt_WavesWN.resolved.out");
+  EXPECT_GT(ra.size(), 1000u);
+  EXPECT_EQ(ra, rows(d / "b" / "5MW_OC4Semi_WSt_WavesWN.out"));
+  fs::remove_all(d);
+}

@@ -3,7 +3,7 @@
 #   tests/regression/run_cases.sh BIN OUTDIR [DISCON_LIBRARY] [NAME_FILTER]
 # Runs two at a time; a run that fails is recorded (OUTDIR/<name>/status) and compared as such.
 set -uo pipefail
-bin=$(realpath "$1"); out=$(realpath -m "$2"); discon=${3:-}; filter=${4:-}
+bin=$(realpath "$1"); out=$(realpath -m "$2"); discon=${3:+$(realpath -m "$3")}; filter=${4:-}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 mkdir -p "$out"
 cd "$root"
