@@ -12,6 +12,7 @@ struct AirfoilCoefficients {
   double cl = 0.0;
   double cd = 0.0;
   double cm = 0.0;
+  bool operator==(const AirfoilCoefficients&) const = default;
 };
 
 /// A validated polar table. Interpolation is linear in alpha (what AeroDyn does with InterpOrd = 1,
@@ -33,6 +34,7 @@ class AirfoilPolar {
   const std::vector<double>& cl() const { return cl_; }
   const std::vector<double>& cd() const { return cd_; }
   const std::vector<double>& cm() const { return cm_; }
+  bool operator==(const AirfoilPolar&) const = default;
 
  private:
   std::string name_;

@@ -53,6 +53,7 @@ struct BemOptions {
 
   /// Throws InputError naming `where` unless the tolerance and iteration count are positive.
   void validate(const char* where = "bem") const;
+  bool operator==(const BemOptions&) const = default;
 };
 
 /// Geometry of one element at this instant.
@@ -63,6 +64,7 @@ struct ElementGeometry {
   double chord_m = 0.0;    ///< [m]
   double theta_rad = 0.0;  ///< twist + pitch [rad]: alpha = phi - theta
   int n_blades = 3;
+  bool operator==(const ElementGeometry&) const = default;
 };
 
 /// Relative wind at the element, in the coned blade frame, without induction.
@@ -72,6 +74,7 @@ struct ElementInflow {
   double skew_rad = 0.0;          ///< chi0: angle of the disc-averaged relative wind from the shaft axis [rad]
   double skew_azimuth_rad = 0.0;  ///< angle of the element's radial direction from the in-plane skew direction
                                   ///< (where the skewed wake lies, induction largest) [rad]
+  bool operator==(const ElementInflow&) const = default;
 };
 
 /// The regime the converged phi lies in.
@@ -105,6 +108,7 @@ struct ElementSolution {
                                    ///< and phi re-formed from them
   BemRegion region = BemRegion::no_induction;
   bool converged() const { return region != BemRegion::not_converged; }
+  bool operator==(const ElementSolution&) const = default;
 };
 
 /// Prandtl's factor F = F_tip F_hub, F_tip = 2/pi acos(exp(-B (R - r) / (2 r |sin phi|))), F_hub the

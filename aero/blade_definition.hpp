@@ -15,6 +15,7 @@ struct BladeNode {
   double twist_rad = 0.0;      ///< aerodynamic twist, + towards feather (reduces alpha) [rad] (BlTwist)
   double chord_m = 0.0;        ///< chord [m] (BlChord), > 0
   int airfoil = 0;             ///< index into the rotor's airfoil list, 0-based (BlAFID - 1)
+  bool operator==(const BladeNode&) const = default;
 };
 
 /// The nodes of one blade, root to tip.
@@ -27,6 +28,7 @@ struct BladeDefinition {
   void validate(std::size_t n_airfoils, const std::string& where = "blade") const;
   /// Span of the last node [m] (tip radius = hub radius + this, without precone).
   double length_m() const { return nodes.empty() ? 0.0 : nodes.back().span_m; }
+  bool operator==(const BladeDefinition&) const = default;
 };
 
 }  // namespace fowt::aero

@@ -25,6 +25,7 @@ struct DynamicInflowOptions {
   bool on() const { return model != DynamicInflowModel::none; }
   /// Throws InputError naming `where` unless k in [0, 1] and tau1_const_s >= 0 (finite).
   void validate(const char* where = "rotor.bem.dynamic_inflow") const;
+  bool operator==(const DynamicInflowOptions&) const = default;
 };
 
 /// tau1 = 1.1 / (1 - 1.3 min(a_disc, 0.5)) R / U0 [s]; a_disc is clipped to >= 0 and |U0| to >= 0.1 m/s

@@ -39,6 +39,7 @@ struct DynamicStallOptions {
   bool on() const { return model != DynamicStallModel::none; }
   /// Throws InputError naming `where` unless tau_factor > 0 and cutout_rad in (5, 180] deg.
   void validate(const char* where = "rotor.bem.dynamic_stall") const;
+  bool operator==(const DynamicStallOptions&) const = default;
 };
 
 /// f_st, Cl_inv, Cl_fs and the cut-out blend at one angle of attack.
@@ -47,6 +48,7 @@ struct SeparationValues {
   double cl_inv = 0.0;  ///< Cl_alpha (alpha - alpha0) [-]
   double cl_fs = 0.0;   ///< fully separated lift [-]
   double blend = 0.0;   ///< weight of the dynamic increment [-]: 1 inside the cut-out, 0 beyond, linear in between
+  bool operator==(const SeparationValues&) const = default;
 };
 
 /// An airfoil's static separation function and fully separated lift, tabulated on the polar's

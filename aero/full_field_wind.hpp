@@ -34,6 +34,7 @@ struct FullFieldData {
   /// Throws InputError (naming `source`) unless sizes and spacings are positive, ny, nz, nt >= 2,
   /// U > 0, and the arrays have the sizes above.
   void validate() const;
+  bool operator==(const FullFieldData&) const = default;
 };
 
 /// What to do with a point outside the data (laterally, above the grid, below it without tower
@@ -54,6 +55,7 @@ struct FullFieldOptions {
   double upflow_rad = 0.0;
   double surface_level_m = 0.0;  ///< global z of the level the file's heights are measured from [m]
   OutOfGrid out_of_grid = OutOfGrid::error;
+  bool operator==(const FullFieldOptions&) const = default;
 };
 
 /// Taylor's frozen turbulence (InflowWind): the grid convects along x' at U = mean_speed_ms. A point

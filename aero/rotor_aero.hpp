@@ -52,6 +52,7 @@ struct RotorDefinition {
   DynamicInflowOptions dynamic_inflow;       ///< Øye's dynamic inflow (DBEMT_Mod); default none
   DynamicStallOptions dynamic_stall;         ///< Øye's dynamic stall (UA_Mod 6); default none
   TowerAeroDefinition tower;                 ///< tower geometry; potential flow / shadow on the blade inflow (default off)
+  bool operator==(const RotorDefinition&) const = default;
 };
 
 /// Motion of the rotor, global frame.
@@ -66,6 +67,7 @@ struct RotorKinematics {
   TowerAxis tower;                           ///< the tower's current axis (only read with tower influence on)
 
   void set_collective_pitch(double pitch_rad_all) { pitch_rad.fill(pitch_rad_all); }
+  bool operator==(const RotorKinematics&) const = default;
 };
 
 /// Shaft orientation for a yaw angle (about z) and a tilt, upwind end up (NREL 5 MW: 5 deg).
@@ -90,6 +92,7 @@ struct BladeNodeOutput {
   Vec3 position_m = Vec3::Zero();         ///< aerodynamic centre, global [m]
   Vec3 tower_disturbance_ms = Vec3::Zero();  ///< tower potential flow + shadow added to the inflow, global [m/s]
   UnsteadyNodeState unsteady;             ///< the unsteady states integrated to this evaluation (RotorAero::advance commits them)
+  bool operator==(const BladeNodeOutput&) const = default;
 };
 
 /// Everything one evaluation produces. Make it with RotorAero::make_output() (sized there; the
@@ -118,6 +121,7 @@ struct RotorAeroOutput {
 
   const BladeNodeOutput& node(int blade, int j) const { return nodes[static_cast<std::size_t>(blade * n_nodes + j)]; }
   BladeNodeOutput& node(int blade, int j) { return nodes[static_cast<std::size_t>(blade * n_nodes + j)]; }
+  bool operator==(const RotorAeroOutput&) const = default;
 };
 
 /// Derivatives of the loads about an operating point (central finite differences; the induction is
@@ -132,6 +136,7 @@ struct RotorAeroLinearisation {
   double dtorque_drotor_speed() const { return jacobian(7, 6); }  ///< [N m s/rad]
   double dtorque_dpitch() const { return jacobian(7, 7); }        ///< [N m/rad]
   double dthrust_dpitch() const { return jacobian(6, 7); }        ///< [N/rad]
+  bool operator==(const RotorAeroLinearisation&) const = default;
 };
 
 class RotorAero {
@@ -189,6 +194,7 @@ class RotorAero {
   struct DiscInflow {
     double r_tip_blade1_m = 0.0;    ///< local radius of blade 1's tip [m]
     Vec3 skew_dir = Vec3::Zero();   ///< unit in-plane direction of the disc-averaged wind (0 without skew)
+    bool operator==(const DiscInflow&) const = default;
   };
   /// Node positions and inflow without induction; the disc average (v_avg_xh_ms, skew_rad).
   DiscInflow node_inflow(const RotorKinematics& kin, const WindField& wind, double t_s, RotorAeroOutput& out) const;

@@ -27,6 +27,7 @@ struct SteadyWindParams {
 
   /// Throws InputError naming `where` unless the values are finite and in range.
   void validate(const char* where = "wind") const;
+  bool operator==(const SteadyWindParams&) const = default;
 };
 
 /// V(x, t) = S(h, t) * [cos(theta) cos(beta'), cos(theta) sin(beta'), sin(theta)] for h > 0, with

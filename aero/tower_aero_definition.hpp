@@ -29,6 +29,7 @@ struct TowerAeroDefinition {
   /// Diameter and Cd at `h_m` along the axis: linear interpolation, held constant beyond the ends.
   double diameter_at(double h_m) const;
   double cd_at(double h_m) const;
+  bool operator==(const TowerAeroDefinition&) const = default;
 };
 
 /// The tower's axis now, global frame (it moves and deflects): a straight line base -> top, with
@@ -38,6 +39,7 @@ struct TowerAxis {
   Vec3 top_m = Vec3::Zero();              ///< tower top [m]
   Vec3 base_velocity_ms = Vec3::Zero();   ///< [m/s]
   Vec3 top_velocity_ms = Vec3::Zero();    ///< [m/s]
+  bool operator==(const TowerAxis&) const = default;
 };
 
 }  // namespace fowt::aero

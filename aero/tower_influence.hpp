@@ -31,6 +31,7 @@ namespace fowt::aero {
 struct TowerFlowFractions {
   double u = 0.0;
   double v = 0.0;
+  bool operator==(const TowerFlowFractions&) const = default;
 };
 
 /// Potential flow round the cylinder at (xbar, ybar) (normalised by the radius). rbar > 0.

@@ -18,6 +18,7 @@ struct UnsteadyNodeState {
   std::array<double, 2> w_ms{};      ///< filtered (dynamic) induced velocity [m/s]
   double f_st = 0.0;                 ///< static separation function at the element's alpha [-]
   double f = 0.0;                    ///< lagged separation function (Øye's dynamic stall state) [-]
+  bool operator==(const UnsteadyNodeState&) const = default;
 };
 
 struct UnsteadyAeroState {
@@ -25,6 +26,7 @@ struct UnsteadyAeroState {
   bool initialised = false;   ///< false: at equilibrium with whatever the next evaluation's inputs are
   int n_blades = 0, n_nodes = 0;
   std::vector<UnsteadyNodeState> nodes;  ///< blade-major, as RotorAeroOutput::nodes
+  bool operator==(const UnsteadyAeroState&) const = default;
 };
 
 }  // namespace fowt::aero

@@ -15,6 +15,7 @@ namespace fowt::aero {
 struct SteadyWindDefinition {
   SteadyWindParams params;
   WindGust gust;
+  bool operator==(const SteadyWindDefinition&) const = default;
 };
 
 /// A full field read from a TurbSim file: the file's name (as the case gave it, for messages and
@@ -24,6 +25,10 @@ struct FullFieldWindDefinition {
   std::string file;
   std::shared_ptr<const FullFieldData> data;
   FullFieldOptions options;
+  /// The same file, options and field values (two readings of one file share no pointer).
+  bool operator==(const FullFieldWindDefinition& o) const {
+    return file == o.file && options == o.options && (data == o.data || (data && o.data && *data == *o.data));
+  }
 };
 
 /// Still air (monostate), steady, or full field.

@@ -21,6 +21,7 @@ struct GustState {
   double reference_speed_change_ms = 0.0;  ///< dU_ref [m/s]: added to the reference speed (profile scaled)
   double uniform_speed_change_ms = 0.0;    ///< dU_uni [m/s]: added at every height above the surface
   double direction_change_rad = 0.0;       ///< dtheta [rad]: counter-clockwise about +z (docs/conventions.md)
+  bool operator==(const GustState&) const = default;
 };
 
 struct WindGust {
@@ -39,12 +40,14 @@ struct WindGust {
   /// Throws InputError (naming `where`) unless the parameters fit the kind (durations > 0, finite
   /// values, V_gust >= 0, |theta_e| <= pi).
   void validate(const char* where = "wind.gust") const;
+  bool operator==(const WindGust&) const = default;
 };
 
 /// IEC 61400-1 ed.3 normal-turbulence and extreme-wind parameters of a turbine class.
 struct IecClass {
   double v_ref_ms = 50.0;  ///< reference wind speed V_ref [m/s]: class I 50, II 42.5, III 37.5 (table 1)
   double i_ref = 0.16;     ///< expected turbulence intensity at 15 m/s: A 0.16, B 0.14, C 0.12 (table 1)
+  bool operator==(const IecClass&) const = default;
 };
 
 /// Longitudinal turbulence scale parameter Lambda_1 [m] = 0.7 z_hub for z_hub <= 60 m, else 42 m

@@ -45,6 +45,7 @@ struct WindageItem {
   Vec3 centre_m = Vec3::Zero();  ///< centre of pressure, body frame [m]
   Vec3 area_m2 = Vec3::Zero();   ///< projected areas normal to body x, y, z [m^2], each >= 0
   double shape_coefficient = 1.0;  ///< C_s [-], > 0
+  bool operator==(const WindageItem&) const = default;
 };
 
 struct WindageDefinition {
@@ -56,6 +57,7 @@ struct WindageDefinition {
   /// true: only what is above the waterline feels the wind (cylinders cut there); false: all of it.
   bool above_water_only = true;
   double strip_length_m = 1.0;    ///< maximum cylinder strip length [m], > 0
+  bool operator==(const WindageDefinition&) const = default;
 };
 
 class Windage {

@@ -128,6 +128,7 @@ struct BaselineControllerParams {
 
   /// Adds one message per bad field to `errs`, each naming `where`.field.
   void validate(ErrorList& errs, const std::string& where) const;
+  bool operator==(const BaselineControllerParams&) const = default;
 };
 
 /// Constants derived once from the parameters (see the file comment).
@@ -136,6 +137,7 @@ struct BaselineDerived {
   double region15_slope_Nms = 0.0;      ///< s15 [N m/(rad/s)]
   double region25_slope_Nms = 0.0;      ///< s25 [N m/(rad/s)]
   double region2_end_speed_rads = 0.0;  ///< w_trans, region 2 -> 2.5 [rad/s]
+  bool operator==(const BaselineDerived&) const = default;
 };
 
 /// Region of the torque law.
@@ -149,6 +151,7 @@ struct BaselineControllerState {
   double gen_torque_Nm = 0.0;               ///< last torque command [N m]
   std::array<double, 3> pitch_command_rad{};///< last pitch command per blade [rad]
   double wind_filtered_ms = 0.0;            ///< low-pass-filtered hub-height wind speed [m/s]
+  bool operator==(const BaselineControllerState&) const = default;
 };
 
 class BaselineController final : public Controller {

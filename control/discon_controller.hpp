@@ -48,6 +48,7 @@ struct DisconParams {
   double gen_speed_demand_rads = 0.0;  ///< record 19 [GenSpd_Dem]
   double gen_torque_demand_Nm = 0.0;   ///< record 22 [GenTrq_Dem]
   int swap_size = 3300;                ///< length of avrSWAP (record 129), >= 129
+  bool operator==(const DisconParams&) const = default;
 };
 
 class DisconController final : public Controller {

@@ -26,6 +26,7 @@ struct MinPitchSchedule {
   /// One message per problem (`where`.wind_speed_ms / .pitch_rad): equal, non-zero lengths, finite
   /// values, speeds >= 0 and strictly increasing.
   void validate(ErrorList& errs, const std::string& where) const;
+  bool operator==(const MinPitchSchedule&) const = default;
 };
 
 }  // namespace fowt::control

@@ -9,6 +9,7 @@ struct ParkedControllerParams {
   double feather_pitch_rad = 1.570796;  ///< pitch demand of every blade [rad] (90 deg)
   bool brake_on = false;                ///< true: HSS brake applied; false: rotor idling
   double sample_interval_s = 0.0125;    ///< call interval [s] (the demands never change)
+  bool operator==(const ParkedControllerParams&) const = default;
 };
 
 class ParkedController final : public Controller {

@@ -29,6 +29,7 @@ struct ShutdownParams {
   double brake_delay_s = std::numeric_limits<double>::infinity();    ///< brake after trigger [s]; inf = idle
 
   void validate(ErrorList& errs, const std::string& where) const;
+  bool operator==(const ShutdownParams&) const = default;
 };
 
 class ShutdownController final : public Controller {

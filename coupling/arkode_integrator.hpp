@@ -14,6 +14,7 @@ struct ArkodeOptions {
   int order = 5;        ///< ERK method order (ARKODE default tables), 2..8
   long max_steps = 100000000;  ///< internal steps allowed per output interval
   void validate() const;
+  bool operator==(const ArkodeOptions&) const = default;
 };
 
 /// First-order form y = [q; v], dy/dt = [qdot(q, v); M(q)^-1 F(t, q, v)]; frozen DOFs get a = 0.

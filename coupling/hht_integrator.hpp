@@ -18,6 +18,7 @@ struct HhtOptions {
   int tangent_refresh = 5;      ///< recompute the Jacobian every n steps (>= 1), and on slow convergence
   /// Throws InputError naming the option if out of range.
   void validate() const;
+  bool operator==(const HhtOptions&) const = default;
 };
 
 /// The state carried from step to step.

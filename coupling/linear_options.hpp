@@ -23,6 +23,7 @@ struct LinearOptions {
     if (headings_rad.empty())
       for (int i = 0; i < 8; ++i) headings_rad.push_back(i * kPi / 4.0);
   }
+  bool operator==(const LinearOptions&) const = default;
 };
 
 }  // namespace fowt::coupling

@@ -11,6 +11,7 @@ struct AdditionalLoads {
   Mat6 stiffness = Mat6::Zero();           ///< [N/m, N/rad, N m/m, N m/rad]
   Mat6 damping = Mat6::Zero();             ///< linear [N s/m ...]
   Mat6 quadratic_damping = Mat6::Zero();   ///< F = -Bq (|v| v) componentwise
+  bool operator==(const AdditionalLoads&) const = default;
 };
 
 class AdditionalLoadsModule final : public LoadModule {

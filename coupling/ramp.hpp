@@ -11,6 +11,7 @@ struct Ramp {
   RampKind kind = RampKind::none;
   double duration_s = 0.0;
   double value(double t_s) const;
+  bool operator==(const Ramp&) const = default;
 };
 
 }  // namespace fowt::coupling

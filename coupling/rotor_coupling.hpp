@@ -52,6 +52,7 @@ struct DrivetrainDefinition {
   /// tower-top axes, F = 1/2 rho Cd A |V| V on the wind relative to that point.
   double nacelle_cd_area_m2 = 0.0;
   Vec3 nacelle_drag_point_m = Vec3::Zero();
+  bool operator==(const DrivetrainDefinition&) const = default;
 };
 
 /// Rotor state and loads at the last evaluation, for outputs and the controller.
@@ -66,6 +67,7 @@ struct RotorSnapshot {
   aero::RotorAeroOutput aero;
   Wrench on_structure;            ///< what the rotor puts on the tower top, at the apex, global (aero + gyroscopic)
   Wrench tower_drag;              ///< the wind's drag on the tower and the nacelle (tower_influence.drag, nacelle_drag), about the platform reference point, global
+  bool operator==(const RotorSnapshot&) const = default;
 };
 
 class RotorCoupling {

@@ -19,6 +19,7 @@ struct StabilityOptions {
   /// intercept or the downflooding angle, whichever is less (MODU Code 3.2.2: 1.3 for column-
   /// stabilised units).
   double area_ratio_required = 1.3;
+  bool operator==(const StabilityOptions&) const = default;
 };
 
 }  // namespace fowt::coupling

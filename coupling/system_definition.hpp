@@ -66,6 +66,7 @@ struct SimulationOptions {
   /// Threads the run may use (the wave-kinematics cache's build): the caller's budget, not the
   /// case's (`run --threads`; a sweep's designs 1 each, as the sweep runs designs in parallel).
   int threads = 1;
+  bool operator==(const SimulationOptions&) const = default;
 };
 
 /// The time-series file `fowtsim run` writes (io/output_table.hpp): OpenFAST-style text `.out`, or
@@ -76,6 +77,7 @@ struct OutputOptions {
   std::vector<std::string> channels;  ///< empty = default set
   int decimation = 1;                 ///< write every n-th step
   OutputFormat format = OutputFormat::text;
+  bool operator==(const OutputOptions&) const = default;
 };
 
 /// A rotor on the tower top, its wind and its controller.
@@ -91,6 +93,7 @@ struct RotorSetup {
   /// `rotor.shutdown`: the controller wrapped in a ShutdownController (a grid loss or a scheduled
   /// stop: feather at a rate, torque off, IEC 61400-1 DLC 2.x / 5.1); none = never.
   std::optional<control::ShutdownParams> shutdown;
+  bool operator==(const RotorSetup&) const = default;
 };
 
 struct SystemDefinition {
@@ -129,6 +132,7 @@ struct SystemDefinition {
   OutputOptions out;
   LinearOptions linear;  ///< `fowtsim linear` (defaults filled by the reader)
   StabilityOptions stability;  ///< `fowtsim stability`
+  bool operator==(const SystemDefinition&) const = default;
 };
 
 }  // namespace fowt::coupling

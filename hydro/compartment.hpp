@@ -27,6 +27,7 @@ struct CompartmentDefinition {
   double spin_rad = 0.0;        ///< section spin about the axis (member convention)
   double permeability = 1.0;    ///< (0, 1]
   double initial_volume_m3 = 0.0;  ///< water at t = 0 (ballast) [m^3], <= capacity
+  bool operator==(const CompartmentDefinition&) const = default;
 };
 
 /// The water in a compartment at a pose: where its free surface is and where its weight acts.
@@ -39,6 +40,7 @@ struct InternalWater {
   /// the free-surface correction to the restoring, rho g i (Biran, Ship Hydrostatics, ch. 6).
   Mat3 surface_second_moment_m4 = Mat3::Zero();
   bool full = false, empty = true;
+  bool operator==(const InternalWater&) const = default;
 };
 
 class Compartment {

@@ -27,6 +27,7 @@ struct CurrentProfile {
   Vec3 direction() const { return Vec3(std::cos(direction_rad), std::sin(direction_rad), 0.0); }
   /// Throws InputError unless speed >= 0, direction finite, and (power law) exponent > 0.
   void validate() const;
+  bool operator==(const CurrentProfile&) const = default;
 };
 
 }  // namespace fowt::hydro

@@ -28,6 +28,7 @@ struct DriftQtf {
     double beta1_rad = 0.0;
     double beta2_rad = 0.0;
     std::vector<Entry> q;
+    bool operator==(const Block&) const = default;
   };
   /// Where a frequency lies on the grid: cell [omega[i], omega[i+1]] at fraction s; inside = within
   /// the tabulated range (1e-4 relative slack: the file's periods have 5 significant digits).
@@ -35,6 +36,7 @@ struct DriftQtf {
     std::size_t i = 0;
     double s = 0.0;
     bool inside = false;
+    bool operator==(const GridPoint&) const = default;
   };
 
   std::vector<double> omega_rads;  ///< ascending, >= 2 values, shared by all blocks
@@ -53,6 +55,7 @@ struct DriftQtf {
   /// `method: newman` uses). Zero if either frequency is outside the tabulated range.
   Entry value(const Block& b, const GridPoint& w1, const GridPoint& w2) const;
   Entry value(const Block& b, double w1_rads, double w2_rads) const { return value(b, locate(w1_rads), locate(w2_rads)); }
+  bool operator==(const DriftQtf&) const = default;
 };
 
 }  // namespace fowt::hydro

@@ -24,6 +24,7 @@ struct ElevationRecord {
   double length_s() const { return static_cast<double>(size()) * dt_s; }
   /// Mean of the samples (X_0 / N) [m]: not a wave; dropped from the components.
   double mean_m() const;
+  bool operator==(const ElevationRecord&) const = default;
 };
 
 /// The record of `samples` at step `dt_s` with its DFT. Throws InputError naming `source` for fewer
@@ -52,6 +53,7 @@ struct ElevationPlacement {
   double omega_min_rads = 0.0;  ///< components below are dropped
   double omega_max_rads = 0.0;  ///< components above are dropped (0: none)
   double time_offset_s = 0.0;   ///< simulation time t is record time t + time_offset (from sample 0)
+  bool operator==(const ElevationPlacement&) const = default;
 };
 
 /// Components of the record: for j = 1..floor(N/2), omega_j = 2 pi j / (N dt) with

@@ -29,6 +29,7 @@ struct OpeningDefinition {
   double discharge_coefficient = 0.6;
   double open_time_s = 0.0;        ///< the damage happens (the opening opens) at this time [s]
   double close_time_s = std::numeric_limits<double>::infinity();  ///< and closes (a valve, a repair) [s]
+  bool operator==(const OpeningDefinition&) const = default;
 };
 
 /// Published time-domain damage studies prescribe the flooding instead: a constant mass rate R
@@ -38,6 +39,7 @@ struct PrescribedFlooding {
   double mass_rate_kgs = 0.0;  ///< R [kg/s] (negative: pumping out)
   double t_start_s = 0.0;
   double t_end_s = 0.0;
+  bool operator==(const PrescribedFlooding&) const = default;
 };
 
 /// A vent, hatch or door that lets water in once it goes under: an event is logged when the sea
@@ -45,6 +47,7 @@ struct PrescribedFlooding {
 struct DownfloodingPoint {
   std::string name;
   Vec3 position_m = Vec3::Zero();  ///< body frame [m]
+  bool operator==(const DownfloodingPoint&) const = default;
 };
 
 struct FloodingDefinition {
@@ -55,6 +58,7 @@ struct FloodingDefinition {
   /// A run ends as a capsize when the heel (angle of the body z axis from the vertical) exceeds this.
   double capsize_heel_rad = 60.0 * kDegToRad;
   bool empty() const { return compartments.empty(); }
+  bool operator==(const FloodingDefinition&) const = default;
 };
 
 /// Checks a flooding definition against the hull it belongs to and appends every problem to

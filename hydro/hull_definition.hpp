@@ -18,6 +18,7 @@ struct MemberEnd {
   double cd_axial = 0.0;          ///< axial drag coefficient on the end area [-]
   double ca_axial = 0.0;          ///< axial added mass coefficient; added mass = ca_axial rho (2/3) pi R^3
                                   ///< with R the end (plate) radius, as HydroDyn's AxCa [-]
+  bool operator==(const MemberEnd&) const = default;
 };
 
 /// One member. Geometry in the body frame, relative to the platform reference point [m].
@@ -46,6 +47,7 @@ struct MemberDefinition {
   /// diffraction and added mass come from the panel code, so the strips keep the viscous drag only
   /// (transverse and axial).
   bool potential_flow = false;
+  bool operator==(const MemberDefinition&) const = default;
 };
 
 enum class HydrostaticsModel { nonlinear, linear };
@@ -55,6 +57,7 @@ struct HullDefinition {
   HydrostaticsModel hydrostatics = HydrostaticsModel::nonlinear;
   /// Potential flow from a panel code beside the members (hydro/potential_flow_definition.hpp).
   std::optional<PotentialFlowDefinition> potential_flow;
+  bool operator==(const HullDefinition&) const = default;
 };
 
 }  // namespace fowt::hydro

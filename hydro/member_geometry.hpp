@@ -24,12 +24,14 @@ struct MemberGeometry {
   /// Half of the section's vertical extent: the section centre may sit this far above / below
   /// the plane before the section becomes partly dry / wet [m].
   double vertical_half_extent_m() const;
+  bool operator==(const MemberGeometry&) const = default;
 };
 
 /// The submerged part of one cross-section (the part with global z < level).
 struct SectionCut {
   double area_m2 = 0.0;
   Vec3 first_moment_m3 = Vec3::Zero();  ///< integral of the offset from the section centre over the wet area [m^3]
+  bool operator==(const SectionCut&) const = default;
 };
 
 /// Cross-section of `g` whose centre is `h_m` below the plane (h = level - z_centre; h < 0: above).
@@ -42,6 +44,7 @@ SectionCut cut_section(const MemberGeometry& g, double h_m);
 struct SubmergedVolume {
   double volume_m3 = 0.0;
   Vec3 first_moment_m4 = Vec3::Zero();  ///< integral of x dV [m^4]; centre of buoyancy = this / volume
+  bool operator==(const SubmergedVolume&) const = default;
 };
 
 /// Exact volume of the prism below the plane z = level_m (slices normal to the axis, Cavalieri):
@@ -56,6 +59,7 @@ struct WaterplaneCut {
   double area_m2 = 0.0;
   Vec3 centroid_m = Vec3::Zero();    ///< global, z = level
   Mat3 second_moment_m4 = Mat3::Zero();  ///< integral of (x - c)(x - c)^T dA about the centroid
+  bool operator==(const WaterplaneCut&) const = default;
 };
 
 /// Waterplane cut. Circular member: the union of its sections' chords at the surface, clipped by

@@ -26,6 +26,7 @@ struct RadiationCoefficients {
   Mat6 added_mass_zero = Mat6::Zero();  ///< A(0): WAMIT's row of period PER = -1
   bool has_zero = false;
   std::string source;  ///< the file, for messages
+  bool operator==(const RadiationCoefficients&) const = default;
 };
 
 /// First-order wave excitation per unit wave amplitude [N/m, N m/m] (WAMIT `.3`, diffraction
@@ -40,6 +41,7 @@ struct ExcitationCoefficients {
   std::string source;
 
   const Vec6c& at(std::size_t heading, std::size_t omega) const { return x[heading * omega_rads.size() + omega]; }
+  bool operator==(const ExcitationCoefficients&) const = default;
 };
 
 /// Hydrostatic restoring of the wetted surface about the reference point (WAMIT `.hst`): the
@@ -47,6 +49,7 @@ struct ExcitationCoefficients {
 struct HydrostaticCoefficients {
   Mat6 stiffness = Mat6::Zero();
   std::string source;
+  bool operator==(const HydrostaticCoefficients&) const = default;
 };
 
 /// A state-space fit of the radiation memory (HydroDyn's `.ss`, RdtnMod 2):
@@ -59,6 +62,7 @@ struct StateSpaceRadiation {
   MatX c;  ///< 6 x n
   std::array<int, 6> states_per_dof{};
   std::string source;
+  bool operator==(const StateSpaceRadiation&) const = default;
 };
 
 /// A state-space fit of the first-order excitation for one heading (HydroDyn's `.ssexctn`,
@@ -73,6 +77,7 @@ struct StateSpaceExcitation {
   MatX c;                      ///< 6 x n
   std::array<int, 6> states_per_dof{};
   std::string source;
+  bool operator==(const StateSpaceExcitation&) const = default;
 };
 
 }  // namespace fowt::hydro

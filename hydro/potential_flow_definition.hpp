@@ -33,6 +33,7 @@ struct PotentialFlowDefinition {
   RadiationModel radiation_model = RadiationModel::convolution;
   double memory_s = 60.0;  ///< kernel length [RdtnTMax]; its step is the run's [RdtnDT = DT]
   ExcitationModel excitation_model = ExcitationModel::coefficients;
+  bool operator==(const PotentialFlowDefinition&) const = default;
 };
 
 }  // namespace fowt::hydro

@@ -14,6 +14,7 @@ struct SeaEnvironment {
 
   /// Water column thickness [m].
   double column_m() const { return depth_m + mean_level_m; }
+  bool operator==(const SeaEnvironment&) const = default;
 };
 
 }  // namespace fowt::hydro

@@ -36,6 +36,7 @@ struct DirectionalSpreading {
   int n_directions = 1;         ///< number of direction bins N >= 1 (HydroDyn WaveNDir)
   double half_range_rad = 0.0;  ///< bins cover theta0 +- half_range (HydroDyn WaveDirRange / 2);
                                 ///< 0 = the whole support (pi for cos2s, pi/2 for cosn)
+  bool operator==(const DirectionalSpreading&) const = default;
 };
 
 /// One direction bin of a spreading: offset of its centre from theta0 [rad] and its weight
@@ -43,6 +44,7 @@ struct DirectionalSpreading {
 struct DirectionBin {
   double offset_rad = 0.0;
   double weight = 1.0;
+  bool operator==(const DirectionBin&) const = default;
 };
 
 /// D(dtheta) [1/rad] of `s` (normalised over its support; zero outside it); none: 0.
@@ -68,12 +70,21 @@ struct WaveSystem {
   std::shared_ptr<const ElevationRecord> record = nullptr;
   double reference_x_m = 0.0, reference_y_m = 0.0;
   double time_offset_s = 0.0;
+  /// The same values (a record read twice is equal: its samples are compared, not its address).
+  bool operator==(const WaveSystem& o) const {
+    const bool same_record = record == o.record || (record && o.record && *record == *o.record);
+    return kind == o.kind && height_m == o.height_m && period_s == o.period_s && gamma == o.gamma &&
+           omega_min_rads == o.omega_min_rads && omega_max_rads == o.omega_max_rads && direction_rad == o.direction_rad &&
+           phase_rad == o.phase_rad && spreading == o.spreading && same_record && reference_x_m == o.reference_x_m &&
+           reference_y_m == o.reference_y_m && time_offset_s == o.time_offset_s;
+  }
 };
 
 /// How spectra are discretised.
 struct Discretisation {
   double repeat_period_s = 3600.0;  ///< frequency step d_omega = 2 pi / repeat_period_s
   std::uint64_t seed = 1;           ///< random phases (uniform) from this seed
+  bool operator==(const Discretisation&) const = default;
 };
 
 /// Components of all systems: spectra on an equally spaced grid omega_n = n d_omega inside

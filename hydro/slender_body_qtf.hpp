@@ -84,6 +84,7 @@ bool slender_term_from_name(const std::string& name, SlenderTerm& t);
 struct SlenderTermSet {
   std::array<bool, kSlenderTermCount> on{true, true, true, true, true, true, true, true, true};
   bool has(SlenderTerm t) const { return on[static_cast<std::size_t>(t)]; }
+  bool operator==(const SlenderTermSet&) const = default;
 };
 
 /// What `platform.wave_drift: {source: slender_body}` asks for (io/ fills it, coupling/ builds the
@@ -95,6 +96,7 @@ struct SlenderDriftOptions {
   /// No `terms:` given: only what the time-domain strip model does not already carry (coupling/
   /// slender_drift.hpp), which depends on whether its wave kinematics are cached or exact.
   bool strip_model_terms = true;
+  bool operator==(const SlenderDriftOptions&) const = default;
 };
 
 /// Mean second-order load of each term [N/m^2, N m/m^2 per unit wave amplitude squared].
@@ -125,12 +127,14 @@ class SlenderBodyDrift {
   struct Strip {
     Vec3 r = Vec3::Zero();  ///< centre, global
     double length = 0.0;    ///< wet length [m]
+    bool operator==(const Strip&) const = default;
   };
   struct End {
     Vec3 r = Vec3::Zero();
     double sign = 1.0;        ///< +1 at end a (q points into the member), -1 at end b
     double fk_area = 0.0;     ///< Cp A [m^2]
     double added_mass = 0.0;  ///< axial end added mass [kg]
+    bool operator==(const End&) const = default;
   };
   struct Member {
     Vec3 q = Vec3::UnitZ(), e1 = Vec3::UnitX(), e2 = Vec3::UnitY();
@@ -142,6 +146,7 @@ class SlenderBodyDrift {
     std::vector<End> ends;              ///< the submerged ends
     bool pierces = false;               ///< crosses the SWL with |q_z| >= kMinPiercingSlope
     Vec3 waterline = Vec3::Zero();      ///< axis point on the SWL
+    bool operator==(const Member&) const = default;
   };
 
   SeaEnvironment env_;

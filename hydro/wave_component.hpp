@@ -12,6 +12,7 @@ struct WaveComponent {
   double wavenumber_radm = 0.0;  ///< k from the finite-depth dispersion relation [rad/m]
   double phase_rad = 0.0;        ///< phase [rad]
   double direction_rad = 0.0;    ///< propagation direction beta [rad]
+  bool operator==(const WaveComponent&) const = default;
 };
 
 }  // namespace fowt::hydro

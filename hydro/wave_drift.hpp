@@ -27,9 +27,11 @@ struct DriftCoefficients {
     double direction_rad = 0.0;
     std::vector<double> omega_rads;  ///< ascending
     std::vector<Vec6> coefficient;   ///< surge, sway, heave, roll, pitch, yaw
+    bool operator==(const Heading&) const = default;
   };
   std::vector<Heading> headings;
   std::string source;  ///< for messages: the file it came from
+  bool operator==(const DriftCoefficients&) const = default;
 };
 
 class WaveDrift {

@@ -35,6 +35,7 @@ struct CatenaryProperties {
   double ea_N = 0.0;                  ///< axial stiffness EA [N], > 0 (may be +inf: inextensible)
   double seabed_friction = 0.0;       ///< seabed friction coefficient Cb [-], >= 0
   bool seabed_contact = true;         ///< anchor on the seabed: the line may lie on it
+  bool operator==(const CatenaryProperties&) const = default;
 };
 
 /// Solver settings.
@@ -44,6 +45,7 @@ struct CatenaryOptions {
   /// A fairlead farther than L (1 + max_strain) from its anchor is reported as "cannot reach"
   /// (InputError): the elastic model would need a tension above max_strain * EA [-].
   double max_strain = 0.1;
+  bool operator==(const CatenaryOptions&) const = default;
 };
 
 /// Solution of one line.
@@ -61,6 +63,7 @@ struct CatenarySolution {
   /// d(H, V)/d(l, h) at the solution = inverse of the Jacobian d(l, h)/d(H, V):
   /// [[dH/dl, dH/dh], [dV/dl, dV/dh]] [N/m].
   Eigen::Matrix2d dHV_dlh = Eigen::Matrix2d::Zero();
+  bool operator==(const CatenarySolution&) const = default;
 };
 
 /// One line's catenary: immutable properties, cheap allocation-free `solve`.

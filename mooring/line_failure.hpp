@@ -16,6 +16,7 @@ namespace fowt::mooring {
 struct LineFailureSpec {
   double break_time_s = std::numeric_limits<double>::infinity();         ///< [s]
   double breaking_strength_N = std::numeric_limits<double>::infinity();  ///< fairlead tension [N]
+  bool operator==(const LineFailureSpec&) const = default;
 };
 
 /// One failure, as logged and written to the output.
@@ -25,6 +26,7 @@ struct LineEvent {
   double time_s = 0.0;       ///< time of the break [s] (break_time_s, or the accepted step's time)
   double tension_N = 0.0;    ///< fairlead tension just before the break [N]
   Cause cause = Cause::time;
+  bool operator==(const LineEvent&) const = default;
 };
 
 /// True when a line with `spec` is broken at time t_s by the time criterion alone.

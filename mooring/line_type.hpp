@@ -26,6 +26,7 @@ struct LineType {
     return (mass_per_length_kgm - env.water_density_kgm3 * kPi * diameter_m * diameter_m / 4.0) *
            env.gravity_ms2;
   }
+  bool operator==(const LineType&) const = default;
 };
 
 /// Throws InputError naming `where` (e.g. "mooring.line_types[0]") unless diameter, mass per

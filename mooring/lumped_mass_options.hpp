@@ -39,6 +39,7 @@ struct LumpedMassOptions {
 
   /// Throws InputError naming `where` on a bad value (every problem at once).
   void validate(const std::string& where) const;
+  bool operator==(const LumpedMassOptions&) const = default;
 };
 
 }  // namespace fowt::mooring

@@ -13,18 +13,21 @@ namespace fowt::mooring {
 /// Catenary lines solved for their static shape at each pose (MAP++-like).
 struct QuasiStaticMooringDefinition {
   std::vector<MooringLine> lines;
+  bool operator==(const QuasiStaticMooringDefinition&) const = default;
 };
 
 /// Lumped-mass lines with their own dynamics (MoorDyn-like); they start from the quasi-static shape.
 struct LumpedMassMooringDefinition {
   std::vector<MooringLine> lines;
   LumpedMassOptions options;  ///< options.waves: the lines feel the incident waves too
+  bool operator==(const LumpedMassMooringDefinition&) const = default;
 };
 
 /// A 6 x 6 stiffness and preload about the reference point (HydroDyn-style AddCLin / AddF0 for a mooring).
 struct LinearMooringDefinition {
   Mat6 stiffness = Mat6::Zero();
   Vec6 preload = Vec6::Zero();
+  bool operator==(const LinearMooringDefinition&) const = default;
 };
 
 /// No mooring (monostate), or one of the kinds.

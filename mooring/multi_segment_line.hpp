@@ -48,6 +48,7 @@ struct LineSegment {
   /// Lumped-mass elements over this segment (dynamic lines only; lumped_mass_options.hpp);
   /// 0 = from the model's options (default). Ignored by the quasi-static model.
   int n_elements = 0;
+  bool operator==(const LineSegment&) const = default;
 };
 
 /// A connection node between two segments, carrying a clump weight (mass) and/or a buoy (volume).
@@ -58,6 +59,7 @@ struct ConnectionNode {
   double net_weight_N(const MooringEnvironment& env) const {
     return (mass_kg - env.water_density_kgm3 * volume_m3) * env.gravity_ms2;
   }
+  bool operator==(const ConnectionNode&) const = default;
 };
 
 /// One segment as the solver sees it.
@@ -65,6 +67,7 @@ struct SegmentProperties {
   double length_m = 0.0;              ///< unstretched length L_j [m], > 0
   double weight_per_length_Nm = 0.0;  ///< apparent weight in water w_j [N/m], > 0
   double ea_N = 0.0;                  ///< axial stiffness EA_j [N], > 0
+  bool operator==(const SegmentProperties&) const = default;
 };
 
 /// Properties of a multi-segment line.
@@ -76,6 +79,7 @@ struct MultiSegmentProperties {
   std::vector<double> node_weight_N;
   double seabed_friction = 0.0;  ///< Cb [-], >= 0
   bool seabed_contact = true;    ///< anchor on the seabed: the line may lie on it
+  bool operator==(const MultiSegmentProperties&) const = default;
 };
 
 /// Solution of one multi-segment line. The fields shared with a single catenary are in `line`
@@ -85,6 +89,7 @@ struct MultiSegmentSolution {
   /// Vertical tension at the upper end of each segment (anchor first) [N]; segments on the
   /// seabed report 0.
   std::vector<double> segment_top_vertical_N;
+  bool operator==(const MultiSegmentSolution&) const = default;
 };
 
 class MultiSegmentLine {
@@ -128,6 +133,7 @@ class MultiSegmentLine {
     double anchor_H = 0.0, anchor_V = 0.0;
     double grounded_length = 0.0;
     double grounded_span = 0.0;  ///< horizontal span of the grounded part (stretched) [m]
+    bool operator==(const Walk&) const = default;
   };
   void walk(double H, double V, Walk& out, std::vector<double>* v_top) const;
   /// solve_detailed's steps. The slack limit with seabed contact: true (and `out` filled) if the

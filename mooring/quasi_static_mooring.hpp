@@ -37,6 +37,7 @@ struct MooringLine {
   std::vector<ConnectionNode> connections;
   /// When the line breaks (line_failure.hpp); default never.
   LineFailureSpec failure;
+  bool operator==(const MooringLine&) const = default;
 };
 
 class QuasiStaticMooring final : public MooringModel {
@@ -95,11 +96,13 @@ class QuasiStaticMooring final : public MooringModel {
     Vec3 e;         ///< unit horizontal direction fairlead -> anchor
     double l_m;     ///< horizontal span [m]
     double h_m;     ///< fairlead height above the anchor [m]
+    bool operator==(const LineGeometry&) const = default;
   };
   struct LineState {
     CatenarySolution solution;
     double l_m = 0.0, h_m = 0.0;  ///< where `solution` was found
     Vec3 e = Vec3::UnitX();       ///< last horizontal direction (used if l -> 0)
+    bool operator==(const LineState&) const = default;
   };
   LineGeometry geometry(std::size_t i, const RigidMotion& body, const Vec3& e_previous) const;
   CatenarySolution solve_from(std::size_t i, const LineGeometry& g, const LineState& from) const;

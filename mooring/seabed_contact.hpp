@@ -28,6 +28,7 @@ struct SeabedContactParams {
 
   /// Throws InputError naming `where` (e.g. "mooring.lumped_mass.seabed") on a bad value.
   void validate(const std::string& where) const;
+  bool operator==(const SeabedContactParams&) const = default;
 };
 
 /// Largest equivalent friction damping used per sub-step, as a fraction of m / dt [-]: the

@@ -38,6 +38,7 @@ struct BeamSection {
   double gj_Nm2 = 0.0;                ///< torsional stiffness G J [N m^2]
   double ea_N = 0.0;                  ///< axial stiffness E A [N]
   double polar_inertia_per_length_kgm = 0.0;  ///< j = rho J, mass moment of inertia about the axis per length [kg m]
+  bool operator==(const BeamSection&) const = default;
 };
 
 /// One straight beam element of length `length_m` in its local frame (see the file comment).
@@ -52,6 +53,7 @@ struct BeamElement {
   /// Geometric (stress) stiffness of a constant axial force `axial_force_N` (tension > 0), 12x12,
   /// local frame. Only the two bending planes; linear in the force.
   Mat12 geometric_stiffness(double axial_force_N) const;
+  bool operator==(const BeamElement&) const = default;
 };
 
 /// 12x12 rotation of element matrices from the local frame to a frame where the element's local

@@ -22,6 +22,7 @@ namespace fowt::structure {
 struct BeamStation {
   double z_m = 0.0;  ///< position along the axis, beam frame [m]; strictly increasing
   BeamSection section;
+  bool operator==(const BeamStation&) const = default;
 };
 
 /// A rigid body carried by the top node (the rotor-nacelle assembly on a tower).
@@ -29,6 +30,7 @@ struct TipBody {
   double mass_kg = 0.0;
   Vec3 cog_m = Vec3::Zero();                 ///< centre of gravity from the top node, beam axes [m]
   Mat3 inertia_cog_kgm2 = Mat3::Zero();      ///< inertia tensor about its cog, beam axes [kg m^2]
+  bool operator==(const TipBody&) const = default;
 };
 
 struct BeamModelInput {
@@ -40,6 +42,7 @@ struct BeamModelInput {
   TipBody tip;                               ///< default: none
   double gravity_ms2 = 9.80665;              ///< acceleration of gravity along -z [m/s^2]; 0 = none
   double tip_axial_load_N = 0.0;             ///< extra compressive dead load at the top node [N]
+  bool operator==(const BeamModelInput&) const = default;
 };
 
 /// Classification of a mode by where its kinetic energy (phi^T M phi over a DOF group) is.

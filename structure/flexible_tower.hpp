@@ -35,6 +35,7 @@ struct FlexibleTowerInput {
   int n_side_side = 2;                 ///< bending modes about x kept (y deflection)
   /// Damping ratio per retained mode (order: fore-aft 1.., side-side 1..) or one value for all.
   std::vector<double> damping_ratio = {0.01};
+  bool operator==(const FlexibleTowerInput&) const = default;
 };
 
 /// A retained mode.
@@ -44,6 +45,7 @@ struct TowerMode {
   double freq_hz = 0.0;    ///< fixed-base frequency (with geometric stiffness)
   double damping_ratio = 0.0;
   double modal_mass_kg = 0.0;
+  bool operator==(const TowerMode&) const = default;
 };
 
 class FlexibleTower {

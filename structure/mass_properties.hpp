@@ -15,6 +15,7 @@ struct RigidMass {
   double mass_kg = 0.0;
   Vec3 cog_m = Vec3::Zero();                 ///< centre of gravity, body frame, from the reference point
   Mat3 inertia_kgm2 = Mat3::Zero();          ///< inertia tensor about its own cog, body axes
+  bool operator==(const RigidMass&) const = default;
 };
 
 /// Total mass properties: mass, cog (body frame) and inertia about the cog (body axes).
@@ -33,6 +34,7 @@ struct MassProperties {
   /// [[m 1, -m [c]x], [m [c]x, R I_ref R^T]] with c = R cog (acceleration of the reference point
   /// and angular acceleration as unknowns).
   Mat6 mass_matrix(const Mat3& R) const;
+  bool operator==(const MassProperties&) const = default;
 };
 
 }  // namespace fowt::structure

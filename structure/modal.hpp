@@ -11,6 +11,7 @@ struct ModalResult {
   VecX omega_rads;   ///< circular natural frequencies [rad/s]
   VecX freq_hz;      ///< natural frequencies [Hz]
   MatX shapes;       ///< one column per mode, rows = the DOFs of M and K
+  bool operator==(const ModalResult&) const = default;
 };
 
 /// Solves K phi = omega^2 M phi (Eigen GeneralizedSelfAdjointEigenSolver, Cholesky of M: M must be
@@ -31,6 +32,7 @@ MatX modal_damping_matrix(const MatX& M, const MatX& shapes, const VecX& omega_r
 struct RayleighCoefficients {
   double a0_per_s = 0.0;  ///< mass-proportional [1/s]
   double a1_s = 0.0;      ///< stiffness-proportional [s]
+  bool operator==(const RayleighCoefficients&) const = default;
 };
 RayleighCoefficients rayleigh_from_two_modes(double w1_rads, double w2_rads, double zeta);
 
