@@ -85,9 +85,12 @@ int run_stability(const StabilityArgs& a) {
           << num(deg(s.second_intercept_rad)) << "," << num(deg(s.vanishing_rad)) << "," << num(deg(s.range_rad)) << ","
           << num(deg(s.downflooding_rad)) << "," << num(deg(s.curve_end_rad)) << "," << num(s.area_righting / 1e6) << "," << num(s.area_heeling / 1e6) << ","
           << num(s.area_ratio) << "," << (judged ? (s.criterion_met ? "met" : "not met") : "n/a") << "\n";
-      std::printf("  axis %5.1f deg: GM %.3f m, equilibrium heel %.2f deg, vanishing %s deg, downflooding %s deg",
-                  deg(axis), s.gm_m, deg(s.equilibrium_heel_rad), num(deg(s.vanishing_rad)).c_str(),
-                  num(deg(s.downflooding_rad)).c_str());
+      // The vanishing angle, or why there is none: GZ stays positive to the curve's end.
+      const std::string vanishing = std::isfinite(s.vanishing_rad) ? num(deg(s.vanishing_rad)) + " deg"
+                                                                    : "beyond " + num(deg(s.curve_end_rad)) + " deg (GZ > 0 to the curve's end)";
+      const std::string downflooding = std::isfinite(s.downflooding_rad) ? num(deg(s.downflooding_rad)) + " deg" : "none";
+      std::printf("  axis %5.1f deg: GM %.3f m, equilibrium heel %.2f deg, vanishing %s, downflooding %s", deg(axis), s.gm_m,
+                  deg(s.equilibrium_heel_rad), vanishing.c_str(), downflooding.c_str());
       if (s.curve_end_rad < o.heel_max_rad - 1e-9)
         std::printf(", no trim equilibrium beyond %s deg", num(deg(s.curve_end_rad)).c_str());
       if (judged)

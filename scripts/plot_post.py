@@ -2,14 +2,16 @@
 """PNG plots for `fowtsim stats|psd|rao --plot` (docs/postprocessing.md).
 
     plot_post.py timeseries --out PNG [--start T] [--end T] RUN.out CH1,CH2,...
-    plot_post.py psd        --out PNG RUN_psd.csv          (log-log axes)
+    plot_post.py psd        --out PNG RUN_psd.csv          (log-log axes, one panel per unit)
     plot_post.py rao        --out PNG RUN_rao.csv          (magnitude, phase, coherence)
-    plot_post.py exceedance --out PNG RUN_exceedance.csv   (empirical vs Rayleigh, log y)
+    plot_post.py exceedance --out PNG RUN_exceedance.csv   (empirical vs Rayleigh, log y, a panel
+                                                            per channel in its unit)
     plot_post.py rao_compare --out PNG A_rao.csv B_rao.csv ...  (`fowtsim rao --compare`: the
                                        magnitudes of several runs, one panel per channel)
     plot_post.py stability --out PNG CASE_stability_gz.csv
-                                       (`fowtsim stability`: righting and heeling moments vs
-                                        heel, one panel per heel axis, one curve per condition)
+                                       (`fowtsim stability`: GZ [m] vs heel above, the righting
+                                        and wind heeling moments below, one column per heel axis,
+                                        one curve per condition)
     plot_post.py sweep --out PNG OUTPUT/summary.csv
                                        (`fowtsim sweep --plot`: each metric against the first
                                         parameter, one curve per value of the second; with two
@@ -130,18 +132,22 @@ def plot_timeseries(a):
 def plot_psd(a):
     header, cols = read_csv(a.input)
     f = cols[header[0]]
-    fig, ax = plt.subplots(figsize=(8, 5))
     keep = f > 0
-    for name in header[1:]:
-        s = cols[name]
-        ax.loglog(f[keep], np.where(s[keep] > 0, s[keep], np.nan), lw=1.0, label=name.replace("_", " [", 1) + "]")
-    ax.set_xlabel("frequency [Hz]")
-    ax.set_ylabel("one-sided PSD")
-    ax.grid(which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title(os.path.basename(a.input))
+    # One panel per unit: a tension spectrum in N^2/Hz would flatten motions in m^2/Hz.
+    names = [split_name_unit(h, "_") for h in header[1:]]
+    units = list(dict.fromkeys(u for _, u in names))
+    fig, axes = plt.subplots(len(units), 1, sharex=True, figsize=(8, 2.8 * len(units) + 1.2), squeeze=False)
+    for (name, unit), h in zip(names, header[1:]):
+        ax = axes[units.index(unit), 0]
+        s = cols[h]
+        ax.loglog(f[keep], np.where(s[keep] > 0, s[keep], np.nan), lw=1.0, label=name)
+    for ax, unit in zip(axes[:, 0], units):
+        ax.set_ylabel(f"PSD [{unit}]")
+        ax.grid(which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[-1, 0].set_xlabel("frequency [Hz]")
+    axes[0, 0].set_title(os.path.basename(a.input) + " (one-sided)")
     save(fig, a.out)
-
 
 def plot_rao(a):
     header, cols = read_csv(a.input)
@@ -188,12 +194,13 @@ def plot_exceedance(a):
     header, cols = read_csv(a.input)
     ch = cols["channel"]
     names = list(dict.fromkeys(ch))
-    fig, ax = plt.subplots(figsize=(7, 5))
-    for n in names:
+    # One panel per channel, its own axis and unit (a tension in N would flatten every motion).
+    fig, axes = plt.subplots(len(names) or 1, 1, figsize=(7, 3.0 * max(1, len(names)) + 0.6), squeeze=False)
+    for ax, n in zip(axes[:, 0], names):
         idx = np.array([c == n for c in ch])
         lvl = cols["peak_above_mean"][idx]
         unit = cols["unit"][int(np.argmax(idx))]
-        p = ax.semilogy(lvl, cols["exceedance_empirical"][idx], ".", ms=3, label=f"{n} [{unit}] peaks")
+        p = ax.semilogy(lvl, cols["exceedance_empirical"][idx], ".", ms=3, label="peaks")
         # The Rayleigh law as a curve: sigma from any tabulated exp(-a^2 / (2 sigma^2)) strictly in (0, 1).
         pr = cols["exceedance_rayleigh"][idx]
         ok = (pr > 0) & (pr < 1) & (lvl > 0)
@@ -201,16 +208,14 @@ def plot_exceedance(a):
             sigma = float(np.median(lvl[ok] / np.sqrt(-2.0 * np.log(pr[ok]))))
             xs = np.linspace(0.0, max(lvl.max(), 3.5 * sigma), 200)
             ax.semilogy(xs, np.exp(-xs * xs / (2 * sigma * sigma)), "-", lw=1.0, color=p[0].get_color(),
-                        label=f"{n} Rayleigh, std {sigma:.4g}")
-    ax.set_xlabel("peak above the mean")
-    ax.set_ylabel("probability of exceedance")
-    ax.set_ylim(bottom=max(1e-4, 0.5 / max(1, len(ch))))
-    ax.grid(which="both", alpha=0.3)
-    if names:
+                        label=f"Rayleigh, std {sigma:.4g} {unit}")
+        ax.set_xlabel(f"{n}: peak above the mean [{unit}]")
+        ax.set_ylabel("P(exceedance)")
+        ax.set_ylim(bottom=max(1e-4, 0.5 / max(1, int(idx.sum()))))
+        ax.grid(which="both", alpha=0.3)
         ax.legend(fontsize=8)
-    ax.set_title(os.path.basename(a.input))
+    axes[0, 0].set_title(os.path.basename(a.input))
     save(fig, a.out)
-
 
 def plot_rao_compare(a):
     files = [a.input] + a.more
@@ -248,12 +253,22 @@ def plot_linear_rao(a):
     fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.0 * nrow), squeeze=False)
     td_name = {"surge": "PtfmSurge", "sway": "PtfmSway", "heave": "PtfmHeave",
                "roll": "PtfmRoll", "pitch": "PtfmPitch", "yaw": "PtfmYaw"}
+    # A DOF whose response is below 1e-9 of the largest response of its unit is round-off (sway in
+    # head seas): drawn as zero, not autoscaled into a curve of noise.
+    peak_of_unit = {}
+    for d in dofs:
+        unit = d.split("_", 1)[1] if "_" in d else ""
+        peak_of_unit[unit] = max(peak_of_unit.get(unit, 0.0), float(np.nanmax(np.abs(c[d]))) if len(c[d]) else 0.0)
     for k, d in enumerate(dofs):
         ax = axes[k // ncol][k % ncol]
         name, unit = d.split("_", 1) if "_" in d else (d, "")
+        noise = float(np.nanmax(np.abs(c[d]))) <= 1e-9 * peak_of_unit[unit]
         for h in headings:
             sel = c["heading_deg"] == h
-            ax.plot(c["frequency_Hz"][sel], c[d][sel], label=f"{h:g} deg")
+            ax.plot(c["frequency_Hz"][sel], 0.0 * c[d][sel] if noise else c[d][sel], label=f"{h:g} deg")
+        if noise:
+            ax.set_ylim(-1, 1)
+            ax.text(0.5, 0.6, "zero (below 1e-9 of the largest)", transform=ax.transAxes, ha="center", fontsize=8)
         if overlay is not None and name in td_name:
             oh, oc = overlay
             col = f"{td_name[name]}_mag_{unit}"
@@ -273,34 +288,41 @@ def plot_stability(a):
     header, c = read_csv(a.input)
     conds = list(dict.fromkeys(c["condition"]))
     axes_deg = sorted(set(c["axis_deg"].tolist()))
-    fig, axs = plt.subplots(1, len(axes_deg), figsize=(5.5 * len(axes_deg), 4.0), squeeze=False)
+    # GZ in metres (the naval architect's curve) above; the righting and wind heeling moments below.
+    fig, axs = plt.subplots(2, len(axes_deg), figsize=(5.8 * len(axes_deg), 7.0), squeeze=False,
+                            gridspec_kw={"height_ratios": [3, 2]}, sharex="col")
     for k, ax_deg in enumerate(axes_deg):
-        ax = axs[0][k]
+        gz_ax, m_ax = axs[0][k], axs[1][k]
         for j, cond in enumerate(conds):
             sel = np.array([cc == cond for cc in c["condition"]]) & (c["axis_deg"] == ax_deg)
             if not sel.any():
                 continue
             col = f"C{j}"
-            ax.plot(c["heel_deg"][sel], c["righting_moment_MNm"][sel], color=col, label=f"{cond}: righting")
+            heel = c["heel_deg"][sel]
+            gz_ax.plot(heel, c["gz_m"][sel], color=col, label=cond)
+            m_ax.plot(heel, c["righting_moment_MNm"][sel], color=col, label=f"{cond}: righting")
             hm = c["heeling_moment_MNm"][sel]
             if np.any(hm != 0):
-                ax.plot(c["heel_deg"][sel], hm, "--", color=col, label=f"{cond}: wind heeling")
+                m_ax.plot(heel, hm, "--", color=col, label=f"{cond}: wind heeling")
             fb = c["downflooding_freeboard_m"]
             if not isinstance(fb, list):
-                fbs, hs = fb[sel], c["heel_deg"][sel]
+                fbs = fb[sel]
                 for i in range(len(fbs) - 1):
-                    if hs[i] >= 0 and fbs[i] > 0 >= fbs[i + 1]:
-                        x = hs[i] + fbs[i] * (hs[i + 1] - hs[i]) / (fbs[i] - fbs[i + 1])
-                        ax.axvline(x, color=col, ls=":", lw=1)
+                    if heel[i] >= 0 and fbs[i] > 0 >= fbs[i + 1]:
+                        x = heel[i] + fbs[i] * (heel[i + 1] - heel[i]) / (fbs[i] - fbs[i + 1])
+                        for ax in (gz_ax, m_ax):
+                            ax.axvline(x, color=col, ls=":", lw=1)
                         break
-        ax.axhline(0, color="k", lw=0.5)
-        ax.set_title(f"heel axis {ax_deg:g} deg from x (dotted: downflooding)")
-        ax.set_xlabel("heel [deg]")
-        ax.set_ylabel("moment [MN m]")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
+        for ax in (gz_ax, m_ax):
+            ax.axhline(0, color="k", lw=0.5)
+            ax.grid(True, alpha=0.3)
+        gz_ax.set_title(f"heel axis {ax_deg:g} deg from x (dotted: downflooding)", fontsize=10)
+        gz_ax.set_ylabel("GZ [m]")
+        gz_ax.legend(fontsize=8)
+        m_ax.set_ylabel("moment [MN m]")
+        m_ax.set_xlabel("heel [deg]")
+        m_ax.legend(fontsize=7)
     save(fig, a.out)
-
 
 def plot_sweep(a):
     header, c = read_csv(a.input)

@@ -70,6 +70,13 @@ TEST(FloodingCli, StabilityWritesBothConditionsAndTheIntactGm) {
   EXPECT_NEAR(gm_t, 2.300, 0.005);
   EXPECT_NEAR(gm_l, 3.425, 0.007);
   EXPECT_TRUE(fs::exists(dir / "flood_column_head_seas_stability_gz.csv"));
+  // The console line gives every angle its value, or says why there is none (issue #21 item 4:
+  // it printed "vanishing  deg" where GZ stayed positive to the curve's end).
+  ASSERT_EQ(WEXITSTATUS(fowt::test::run_cli("stability " + kase + " -o " + dir.string(), "", (dir / "log").string())), 0);
+  const std::string log = slurp(dir / "log");
+  EXPECT_EQ(log.find("vanishing  deg"), std::string::npos) << log;
+  EXPECT_EQ(log.find("vanishing nan"), std::string::npos) << log;
+  EXPECT_NE(log.find("vanishing beyond "), std::string::npos) << log;  // the damaged semi at 45 deg: GZ > 0 to 27 deg
   EXPECT_EQ(WEXITSTATUS(run("stability")), 2);
   EXPECT_EQ(WEXITSTATUS(run("stability " + kase + " --bogus")), 2);
 }
