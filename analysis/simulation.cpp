@@ -245,7 +245,78 @@ void Simulation::apply_overrides() {
                   rc->brake_on());
 }
 
-void Simulation::start(OutputSink* sink) {
+void Simulation::start(OutputSink* sink) { begin(sink, nullptr); }
+
+void Simulation::resume(StateArchive& a, OutputSink* sink) {
+  if (const std::string why = checkpoint_refusal(); !why.empty()) throw InputError("restart: " + why);
+  begin(sink, &a);
+}
+
+std::string Simulation::checkpoint_refusal() const {
+  if (def_.sim.integrator != IntegratorKind::hht)
+    return "a run with the ARKODE integrator cannot be checkpointed (SUNDIALS keeps its history to itself): use "
+           "simulation.integrator: {type: hht}";
+  if (def_.rotor && std::holds_alternative<control::DisconParams>(def_.rotor->controller))
+    return "a run with a DISCON controller cannot be checkpointed: the library keeps its states to itself (no "
+           "restart call in the Bladed interface fowtsim uses)";
+  return "";
+}
+
+long Simulation::steps_taken() const { return stepper_ ? stepper_->n : 0; }
+
+void Simulation::save_state(StateArchive& a) {
+  if (!stepper_) throw std::logic_error("Simulation::save_state: not started");
+  if (const std::string why = checkpoint_refusal(); !why.empty()) throw InputError("checkpoint: " + why);
+  checkpoint(a);
+}
+
+namespace {
+void checkpoint(StateArchive& a, std::optional<double>& x) {
+  bool has = x.has_value();
+  double v = x.value_or(0.0);
+  a.io(has);
+  a.io(v);
+  x = has ? std::optional<double>(v) : std::nullopt;
+}
+void checkpoint(StateArchive& a, std::optional<BladePitch>& x) {
+  bool has = x.has_value();
+  BladePitch v = x.value_or(BladePitch{});
+  a.io(has);
+  a.io(v);
+  x = has ? std::optional<BladePitch>(v) : std::nullopt;
+}
+}  // namespace
+
+void Simulation::checkpoint(StateArchive& a) {
+  Stepper& st = *stepper_;
+  a.section("simulation");
+  DynamicState& s = st.s;
+  a.io(s.t_s);
+  a.io(s.q);
+  a.io(s.v);
+  a.io(s.a);
+  if (s.q.size() != platform_->n_pos() || s.v.size() != platform_->n_vel() || s.a.size() != platform_->n_vel())
+    throw InputError("checkpoint: the state's size does not match the model's");
+  a.io(st.n);
+  a.io(st.n_events);
+  a.io(st.n_flood_events);
+  a.io(st.over);
+  a.io(st.sum.ended_by);
+  fowt::coupling::checkpoint(a, st.sum.event_log);
+  a.io(st.sum.events);
+  analysis::checkpoint(a, torque_override_);
+  analysis::checkpoint(a, pitch_override_);
+  std::get<HhtIntegrator>(st.integ).checkpoint(a);
+  bool has_control = static_cast<bool>(control_);
+  a.io(has_control);
+  if (has_control != static_cast<bool>(control_)) throw InputError("checkpoint: a controller where the model has none, or none where it has one");
+  if (control_) control_->checkpoint(a);
+  platform_->checkpoint(a);
+  a.section("end");
+  a.expect_end();
+}
+
+void Simulation::begin(OutputSink* sink, StateArchive* restore) {
   if (stepper_) throw std::logic_error("Simulation::start: already started");
   stepper_ = std::make_unique<Stepper>();
   Stepper& st = *stepper_;
@@ -274,7 +345,14 @@ void Simulation::start(OutputSink* sink) {
       if constexpr (!std::is_same_v<std::decay_t<decltype(i)>, std::monostate>) i.initialise(s);
     }, st.integ);
     platform_->begin_run(s.t_s, s.q, s.v);
-    if (sink) write_row(*sink, s, st.row);
+    if (restore) {
+      // Everything the steps so far made, over what the start made (the next step reads nothing
+      // else: no evaluation here, the snapshot's warm starts are among the states).
+      checkpoint(*restore);
+      apply_overrides();
+    } else if (sink) {
+      write_row(*sink, s, st.row);
+    }
   } catch (const NumericalError&) {
     st.over = true;
     if (sink) sink->flush();
@@ -376,13 +454,26 @@ RunSummary Simulation::finish() {
 
 RunSummary Simulation::run(OutputSink& sink, const std::function<void(double)>& progress,
                            const std::function<bool()>& stop) {
+  return run(sink, progress, stop, {});
+}
+
+RunSummary Simulation::run(OutputSink& sink, const std::function<void(double)>& progress,
+                           const std::function<bool()>& stop, const std::function<void()>& after_row) {
   start(&sink);
+  return run_resumed(progress, stop, after_row);
+}
+
+RunSummary Simulation::run_resumed(const std::function<void(double)>& progress, const std::function<bool()>& stop,
+                                   const std::function<void()>& after_row) {
+  if (!stepper_) throw std::logic_error("Simulation::run_resumed: not started");
   const long n_steps = stepper_->n_steps;
   bool interrupted = false;
   while (step()) {
     if (progress && stepper_->n % 200 == 0) progress(static_cast<double>(stepper_->n) / static_cast<double>(n_steps));
+    const bool row = stepper_->n % stepper_->dec == 0;
+    if (after_row && row && !done()) after_row();
     // Asked on output steps only: an interrupted run ends on its last row (decimation's grid).
-    if (stop && !done() && stepper_->n % stepper_->dec == 0 && stop()) {
+    if (stop && !done() && row && stop()) {
       interrupted = true;
       break;
     }

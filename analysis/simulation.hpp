@@ -14,6 +14,7 @@
 #include "coupling/floating_platform.hpp"
 #include "coupling/output_sink.hpp"
 #include "coupling/system_definition.hpp"
+#include "core/state_archive.hpp"
 
 namespace fowt::analysis {
 
@@ -68,6 +69,30 @@ class Simulation {
   /// until it returns false or `stop` is true, finish().
   RunSummary run(OutputSink& sink, const std::function<void(double)>& progress = {},
                  const std::function<bool()>& stop = {});
+  /// The same, continuing a run restored by resume() (not start()): the rows after its time go
+  /// to the sink it was given. `after_row` (optional) is called after every step that sent a row,
+  /// before `stop` is asked (a checkpoint is written there).
+  RunSummary run_resumed(const std::function<void(double)>& progress, const std::function<bool()>& stop,
+                         const std::function<void()>& after_row);
+  RunSummary run(OutputSink& sink, const std::function<void(double)>& progress, const std::function<bool()>& stop,
+                 const std::function<void()>& after_row);
+
+  // Checkpoints (io/checkpoint_file.hpp): the whole state between two steps, and back.
+
+  /// Why this case cannot be checkpointed ("" when it can): an ARKODE integrator (SUNDIALS keeps
+  /// its history to itself) or a DISCON controller (its library keeps its states).
+  std::string checkpoint_refusal() const;
+  /// Saves every state of the run reached (after start(), between steps: after a step and its
+  /// row): the time, q, v, a and the counters, the integrator's history, the controller's states,
+  /// every load module's (LoadModule::checkpoint). Throws InputError when checkpoint_refusal().
+  void save_state(StateArchive& a);
+  /// Instead of start(): sets up the run as start() does without writing a first row, then
+  /// restores what save_state() saved (from a Simulation of the same definition), so that the
+  /// following steps are those of the run that saved it, bit for bit. `sink` (optional) gets
+  /// begin() and the rows from the next step on. InputError when the archive does not fit.
+  void resume(StateArchive& a, OutputSink* sink = nullptr);
+  /// Steps taken so far (the row of step n is the (n / decimation + 1)-th).
+  long steps_taken() const;
 
   // Step by step (co-simulation, a controller outside, a debugger): start() once, then step() or
   // advance_to(t), reading the state and channels between steps, then finish().
@@ -113,6 +138,9 @@ class Simulation {
 
   void write_row(OutputSink& sink, const DynamicState& s, std::vector<double>& row);
   void setup_rotor(const RigidMotion& pose0, std::unique_ptr<control::Controller> ctrl);
+  /// start() and resume(): the loop's state made, the controller started; the first row unless resuming.
+  void begin(OutputSink* sink, StateArchive* restore);
+  void checkpoint(StateArchive& a);
   void after_step(Stepper& st);
   void apply_overrides();
   double rotor_speed(const DynamicState& s) const;  ///< [rad/s], 0 without a rotor

@@ -43,4 +43,13 @@ std::optional<std::string> ControlLoop::after_step(double t, double omega, doubl
 
 void ControlLoop::finish(double t, double omega, double wind) { ctrl_->finish(measure(t, omega, wind, 0.0)); }
 
+void ControlLoop::checkpoint(StateArchive& a) {
+  a.section("controller");
+  a.io(next_sample_s_);
+  std::vector<double> x;
+  if (a.saving()) x = ctrl_->save_state();
+  a.io(x);
+  if (!a.saving()) ctrl_->restore_state(x);
+}
+
 }  // namespace fowt::coupling

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "control/controller.hpp"
+#include "core/state_archive.hpp"
 #include "coupling/rotor_coupling.hpp"
 
 namespace fowt::coupling {
@@ -27,6 +28,10 @@ class ControlLoop {
   void finish(double t_s, double rotor_speed_rads, double hub_wind_ms);
 
   const control::Controller& controller() const { return *ctrl_; }
+
+  /// Saves or restores the controller's states (Controller::save_state: a DISCON library cannot,
+  /// fowt::Error) and the next sample time (checkpoints), after start().
+  void checkpoint(StateArchive& a);
 
  private:
   control::ControllerInput measure(double t_s, double rotor_speed_rads, double hub_wind_ms, double azimuth_rad) const;

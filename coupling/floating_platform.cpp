@@ -185,6 +185,16 @@ void FloatingPlatform::accept_step(double t_s, const VecX& q, const VecX& v) {
   }
 }
 
+void FloatingPlatform::checkpoint(StateArchive& a) {
+  a.section("platform");
+  a.io(ended_);
+  a.expect_size(modules_.size(), "load modules");
+  for (auto& m : modules_) {
+    a.section(m->name());
+    m->checkpoint(a, snap_);
+  }
+}
+
 LinearContribution FloatingPlatform::linearise(const RigidMotion& pose) {
   LinearContribution lc = body_.linearise(pose.orientation);
   for (auto& m : modules_) m->add_linearisation(pose, lc);

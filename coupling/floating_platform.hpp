@@ -132,6 +132,10 @@ class FloatingPlatform : public SecondOrderSystem {
   /// lines, line failure by tension, unsteady aerodynamics, compartment water).
   void accept_step(double t_s, const VecX& q, const VecX& v);
 
+  /// Saves or restores the platform's run state and every module's (LoadModule::checkpoint), in
+  /// the modules' order, each in a section named after it.
+  void checkpoint(StateArchive& a);
+
   /// Linearisation of the body and every load about a pose in still water (6 x 6, for the
   /// static equilibrium's Jacobian and the linear analysis).
   LinearContribution linearise(const RigidMotion& pose);

@@ -201,4 +201,45 @@ bool FloodingCoupling::accept(double t_s, const RigidMotion& body, const Outside
   return ended_;
 }
 
+void checkpoint(StateArchive& a, std::vector<RunEvent>& events) {
+  std::uint64_t n = events.size();
+  a.io(n);
+  if (!a.saving()) events.resize(a.checked_size(n, 3 * sizeof(std::uint64_t)));
+  for (RunEvent& e : events) {
+    a.io(e.time_s);
+    a.io(e.kind);
+    a.io(e.detail);
+  }
+}
+
+void checkpoint(StateArchive& a, RigidMotion& m) {
+  a.io(m.position_m);
+  a.io(m.orientation);
+  a.io(m.velocity_ms);
+  a.io(m.omega_rads);
+  a.io(m.acceleration_ms2);
+  a.io(m.alpha_rads2);
+}
+
+void FloodingCoupling::checkpoint(StateArchive& a) {
+  a.expect_size(comps_.size(), "compartments");
+  for (auto* v : {&volume_, &hint_, &q_last_, &work_v_, &work_q_, &pres_, &dry_since_}) a.io(*v);
+  a.expect_size(water_.size(), "compartment water");
+  for (hydro::InternalWater& w : water_) {
+    a.io(w.volume_m3);
+    a.io(w.level_m);
+    a.io(w.centroid_m);
+    a.io(w.surface_area_m2);
+    a.io(w.surface_second_moment_m4);
+    a.io(w.full);
+    a.io(w.empty);
+  }
+  a.io(t_last_);
+  a.io(sea_last_);
+  coupling::checkpoint(a, body_last_);
+  for (auto* v : {&opened_, &full_, &under_, &started_, &ended_prescribed_}) a.io(*v);
+  coupling::checkpoint(a, events_);
+  a.io(ended_);
+}
+
 }  // namespace fowt::coupling

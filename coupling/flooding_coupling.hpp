@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/state_archive.hpp"
 #include "core/rigid_motion.hpp"
 #include "core/wrench.hpp"
 #include "hydro/flooding.hpp"
@@ -20,6 +21,11 @@ struct RunEvent {
   std::string kind;    ///< damage, full, downflooding, capsize, sinking, line_break, controller
   std::string detail;  ///< human-readable
 };
+
+/// Saves or restores a list of events (checkpoints: the run's log so far).
+void checkpoint(StateArchive& a, std::vector<RunEvent>& events);
+/// Saves or restores a pose with its velocities and accelerations.
+void checkpoint(StateArchive& a, RigidMotion& m);
 
 /// What the outputs see of the flooding after the last evaluation / accepted step.
 struct FloodingSnapshot {
@@ -60,6 +66,8 @@ class FloodingCoupling {
   bool accept(double t_s, const RigidMotion& body, const OutsideLevel& outside, FloodingSnapshot& snap);
 
   const std::vector<RunEvent>& events() const { return events_; }
+  /// Saves or restores the volumes, levels, openings and events (checkpoints).
+  void checkpoint(StateArchive& a);
 
  private:
   /// Net inflow per compartment at (t, body) with volumes `v`; sea inflow total to `sea`.

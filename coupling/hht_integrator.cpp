@@ -163,4 +163,17 @@ void HhtIntegrator::step(DynamicState& s, double h) {
   step(s, 0.5 * h);
 }
 
+void HhtIntegrator::checkpoint(StateArchive& a) {
+  a.section("hht");
+  a.expect_size(static_cast<std::size_t>(sys_.n_vel()), "degrees of freedom");
+  a.io(stats_);
+  a.io(F_n_);
+  a.io(C_);
+  a.io(K_);
+  a.io(steps_since_tangent_);
+  a.io(a_prev_);
+  a.io(h_prev_);
+  a.io(have_prev_);
+}
+
 }  // namespace fowt::coupling

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "coupling/second_order_system.hpp"
+#include "core/state_archive.hpp"
 #include "core/types.hpp"
 
 #include <Eigen/LU>
@@ -51,6 +52,10 @@ class HhtIntegrator {
   void step(DynamicState& s, double h);
 
   const IntegratorStats& stats() const { return stats_; }
+  /// Saves or restores what the integrator carries from step to step (checkpoints): the forces at
+  /// the start of the next step, the Newton tangent and its age, the predictor's history, the
+  /// statistics. Between steps (the LU factors are made anew every step).
+  void checkpoint(StateArchive& a);
   double gamma() const { return 0.5 - opt_.alpha; }
   double beta() const { return 0.25 * (1.0 - opt_.alpha) * (1.0 - opt_.alpha); }
 

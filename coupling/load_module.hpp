@@ -10,6 +10,7 @@
 
 #include "core/linear_contribution.hpp"
 #include "core/rigid_motion.hpp"
+#include "core/state_archive.hpp"
 #include "core/types.hpp"
 #include "coupling/channel.hpp"
 
@@ -116,6 +117,19 @@ class LoadModule {
   }
   /// Whether the module ended the run at the last accepted step (a capsize).
   virtual bool ended() const { return false; }
+
+  /// Saves (a.saving()) or restores every internal state the module carries from step to step:
+  /// what begin_run and accept_step set, and what an evaluation keeps for the next one (a warm
+  /// start), so that a run restored from a checkpoint continues bit for bit (io/checkpoint_file).
+  /// `out` is the snapshot of the last evaluation (at the state reached): the parts of it the
+  /// module's next evaluation reads (the BEM's roots, its warm start) are states too. Called
+  /// between steps, after the row of the last step was written; a restored run evaluates nothing
+  /// before its next step. Modules without states (their loads a function of the state s alone)
+  /// keep the default, which saves nothing.
+  virtual void checkpoint(StateArchive& a, PlatformSnapshot& out) {
+    (void)a;
+    (void)out;
+  }
 
   /// The module's own output channels (a lambda may read the module's state: it outlives every
   /// channel list of its platform), and which of them a case without a channel list writes. The

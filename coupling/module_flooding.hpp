@@ -22,6 +22,11 @@ class FloodingModule final : public LoadModule {
   void begin_run(const LoadState& s) override;
   void accept_step(const LoadState& s, PlatformSnapshot& out) override;
   bool ended() const override { return ended_; }
+  void checkpoint(StateArchive& a, PlatformSnapshot& out) override {
+    (void)out;
+    a.io(ended_);
+    flooding_->checkpoint(a);
+  }
 
   FloodingCoupling& flooding() { return *flooding_; }
 

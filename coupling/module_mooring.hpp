@@ -19,6 +19,10 @@ class MooringModule final : public LoadModule {
   void add_linearisation(const RigidMotion& pose, LinearContribution& lc) override { lc += model_->linearise(pose); }
   /// Dynamic lines and line failure commit the step.
   void accept_step(const LoadState& s, PlatformSnapshot& out) override;
+  void checkpoint(StateArchive& a, PlatformSnapshot& out) override {
+    (void)out;
+    model_->checkpoint(a);
+  }
 
   mooring::MooringModel& model() { return *model_; }
   const mooring::MooringModel& model() const { return *model_; }

@@ -148,4 +148,13 @@ void PotentialFlowModule::add_frequency_excitation(double omega, double heading,
   }
 }
 
+void PotentialFlowModule::checkpoint(StateArchive& a, PlatformSnapshot& out) {
+  (void)out;
+  a.io(next_point_s_);
+  with_radiation([&](auto& r) { r.checkpoint(a); });
+  a.io(f_exc_);
+  a.io(f_hs_);
+  a.io(f_rad_);
+}
+
 }  // namespace fowt::coupling

@@ -43,6 +43,8 @@ class PotentialFlowModule final : public LoadModule {
   void add_linearisation(const RigidMotion& pose, LinearContribution& lc) override;
   void begin_run(const LoadState& s) override;
   void accept_step(const LoadState& s, PlatformSnapshot& out) override;
+  /// The radiation memory (convolution history or state-space states) and its time point.
+  void checkpoint(StateArchive& a, PlatformSnapshot& out) override;
   void add_channels(std::vector<Channel>& c) const override;
   void add_default_channels(std::vector<std::string>& names) const override;
   void add_frequency_radiation(double omega_rads, Mat6& added_mass, Mat6& damping) const override;

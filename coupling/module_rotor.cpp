@@ -29,4 +29,25 @@ void RotorModule::accept_step(const LoadState& s, PlatformSnapshot& out) {
   rotor_->accept(out.rotor);
 }
 
+namespace {
+void checkpoint_node(StateArchive& a, aero::BladeNodeOutput& o) {
+  for (double* x : {&o.alpha_rad, &o.phi_rad, &o.phi_root_rad, &o.phi_root_q1_rad, &o.a, &o.ap, &o.a_qs, &o.ap_qs,
+                    &o.r_over_R, &o.vrel_ms, &o.vx_ms, &o.vy_ms, &o.cl, &o.cd, &o.cm, &o.fn_Nm, &o.ft_Nm, &o.mp_Nmm,
+                    &o.residual})
+    a.io(*x);
+  a.io(o.region);
+  a.io(o.position_m);
+  a.io(o.tower_disturbance_ms);
+  a.io(o.unsteady);
+}
+}  // namespace
+
+void RotorModule::checkpoint(StateArchive& a, PlatformSnapshot& out) {
+  rotor_->checkpoint(a);
+  aero::RotorAeroOutput& o = out.rotor.aero;
+  a.io(o.holds_solution);
+  a.expect_size(o.nodes.size(), "blade elements");
+  for (aero::BladeNodeOutput& n : o.nodes) checkpoint_node(a, n);
+}
+
 }  // namespace fowt::coupling

@@ -28,6 +28,10 @@ class RotorModule final : public LoadModule {
   /// The unsteady aerodynamic states, from the step's last evaluation (at its time; its state is
   /// that of the last Newton iterate, within the Newton tolerance of the step's end).
   void accept_step(const LoadState& s, PlatformSnapshot& out) override;
+  /// The held demands (torque, pitch, brake) and the unsteady aerodynamic states; the azimuth
+  /// and the speed are in q and v.
+  /// The BEM's roots of the last evaluation (the next one's warm start) are in `out.rotor`.
+  void checkpoint(StateArchive& a, PlatformSnapshot& out) override;
 
   RotorCoupling& rotor() { return *rotor_; }
 

@@ -187,4 +187,15 @@ void RotorCoupling::add_tower_drag(double t_s, const RigidMotion& body, const To
   }
 }
 
+void RotorCoupling::checkpoint(StateArchive& a) {
+  a.io(gen_torque_Nm_);
+  a.io(pitch_rad_);
+  a.io(brake_on_);
+  a.io(unsteady_.time_s);
+  a.io(unsteady_.initialised);
+  a.io(unsteady_.n_blades);
+  a.io(unsteady_.n_nodes);
+  a.io(unsteady_.nodes);  // plain data per element
+}
+
 }  // namespace fowt::coupling

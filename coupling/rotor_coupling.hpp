@@ -27,6 +27,7 @@
 #include "aero/rotor_aero.hpp"
 #include "aero/wind_field.hpp"
 #include "core/rigid_motion.hpp"
+#include "core/state_archive.hpp"
 #include "coupling/tower_coupling.hpp"
 
 namespace fowt::coupling {
@@ -112,6 +113,8 @@ class RotorCoupling {
     if (rotor_->has_unsteady_states()) rotor_->advance(unsteady_, snap.aero);
   }
   const aero::UnsteadyAeroState& unsteady_state() const { return unsteady_; }
+  /// The held demands and the unsteady aerodynamic states, saved or restored (checkpoints).
+  void checkpoint(StateArchive& a);
 
   /// The controller's held demands, a pitch per blade (entries past the rotor's blades are not read).
   void set_demands(double gen_torque_Nm, const BladePitch& pitch_rad, bool brake_on = false) {

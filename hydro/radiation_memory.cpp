@@ -76,4 +76,19 @@ void RadiationStateSpace::reset() {
   history_force_.setZero();
 }
 
+void RadiationConvolution::checkpoint(StateArchive& a) {
+  a.expect_size(static_cast<std::size_t>(history_.size()), "radiation memory");
+  a.io(history_);
+  a.io(pos_);
+  a.io(accepted_);
+  a.io(history_force_);
+}
+
+void RadiationStateSpace::checkpoint(StateArchive& a) {
+  a.expect_size(static_cast<std::size_t>(x_.size()), "radiation states");
+  a.io(x_);
+  a.io(v_last_);
+  a.io(history_force_);
+}
+
 }  // namespace fowt::hydro

@@ -17,6 +17,7 @@
 /// RdtnDT = the glue code's step). Both are values (copyable) with fixed memory.
 #include <cstddef>
 
+#include "core/state_archive.hpp"
 #include "core/types.hpp"
 #include "hydro/potential_flow_coefficients.hpp"
 #include "hydro/radiation_kernel.hpp"
@@ -39,6 +40,8 @@ class RadiationConvolution {
   void accept(const Vec6& v);
   /// Back to a history at rest.
   void reset();
+  /// Saves or restores the velocity history (checkpoints).
+  void checkpoint(StateArchive& a);
 
   /// Velocities the ring buffer holds: N, fixed at construction (the buffer has 2N slots so that
   /// the last N are always contiguous).
@@ -72,6 +75,8 @@ class RadiationStateSpace {
   /// Commits the point being solved with velocity v (advances x).
   void accept(const Vec6& v);
   void reset();
+  /// Saves or restores the states (checkpoints).
+  void checkpoint(StateArchive& a);
   const VecX& state() const { return x_; }
 
  private:

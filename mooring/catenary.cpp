@@ -288,4 +288,18 @@ std::vector<Eigen::Vector2d> Catenary::shape(const CatenarySolution& sol, int n)
   return out;
 }
 
+void checkpoint(StateArchive& a, CatenarySolution& s) {
+  a.io(s.horizontal_N);
+  a.io(s.vertical_N);
+  a.io(s.anchor_horizontal_N);
+  a.io(s.anchor_vertical_N);
+  a.io(s.fairlead_tension_N);
+  a.io(s.anchor_tension_N);
+  a.io(s.grounded_length_m);
+  a.io(s.touchdown_distance_m);
+  a.io(s.converged);
+  a.io(s.iterations);
+  a.io(s.dHV_dlh);
+}
+
 }  // namespace fowt::mooring

@@ -26,6 +26,8 @@
 
 #include <Eigen/Core>
 
+#include "core/state_archive.hpp"
+
 namespace fowt::mooring {
 
 /// Properties of one line as the catenary sees them.
@@ -62,6 +64,9 @@ struct CatenarySolution {
   /// [[dH/dl, dH/dh], [dV/dl, dV/dh]] [N/m].
   Eigen::Matrix2d dHV_dlh = Eigen::Matrix2d::Zero();
 };
+
+/// Saves or restores a solution member by member (checkpoints: a quasi-static line's warm start).
+void checkpoint(StateArchive& a, CatenarySolution& s);
 
 /// One line's catenary: immutable properties, cheap allocation-free `solve`.
 class Catenary {

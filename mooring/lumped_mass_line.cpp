@@ -363,4 +363,35 @@ double LumpedMassLine::relax(double duration_s) {
   return used;
 }
 
+namespace {
+void checkpoint_state(StateArchive& a, LumpedMassState& s, std::size_t nodes) {
+  a.io(s.time_s);
+  a.expect_size(s.position_m.size(), "lumped-mass nodes");
+  a.io(s.position_m);
+  a.io(s.velocity_ms);
+  a.io(s.broken);
+  if (s.position_m.size() != nodes || s.velocity_ms.size() != nodes)
+    throw InputError("checkpoint: a lumped-mass line's node count does not match the model's");
+}
+}  // namespace
+
+void LumpedMassLine::checkpoint(StateArchive& a) {
+  a.section("line " + line_.name);
+  const std::size_t nodes = committed_.position_m.size();
+  checkpoint_state(a, committed_, nodes);
+  checkpoint_state(a, trial_, trial_.position_m.size());
+  a.io(trial_valid_);
+  a.io(trial_t_);
+  a.io(trial_fairlead_);
+  for (auto* v : {&seg_f_, &seg_u_, &bend_f_, &node_q_, &sweep_y_, &sweep_w_, &wave_u0_, &wave_a0_, &wave_u1_, &wave_a1_})
+    a.io(*v);
+  for (auto* v : {&seg_l_, &node_cn_, &node_ct_, &sweep_s_}) a.io(*v);
+  a.io(wave_t1_);
+  a.io(fairlead_force_);
+  a.io(counters_);
+  a.io(tension_);
+  a.io(broken_at_s_);
+  a.io(relaxed_s_);
+}
+
 }  // namespace fowt::mooring

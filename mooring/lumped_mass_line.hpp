@@ -64,6 +64,7 @@
 #include <vector>
 
 #include "core/rigid_motion.hpp"
+#include "core/state_archive.hpp"
 #include "core/types.hpp"
 #include "core/wrench.hpp"
 #include "mooring/fluid_kinematics.hpp"
@@ -136,6 +137,9 @@ class LumpedMassLine {
   /// Replaces the committed state (restart, tests). Sizes must be N+1; the fairlead node of an
   /// intact line is taken as given. Throws InputError on a size mismatch.
   void set_state(const LumpedMassState& state);
+  /// Saves or restores everything the line carries between steps: the committed and trial
+  /// states, the wave samples at both ends of the step, the last loads and the counters.
+  void checkpoint(StateArchive& a);
 
   double time_s() const { return committed_.time_s; }
   int n_segments() const { return p_.n; }              ///< number of elements N

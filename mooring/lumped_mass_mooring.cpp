@@ -120,4 +120,13 @@ LinearContribution LumpedMassMooring::linearise(const RigidMotion& body) {
   return lin;
 }
 
+void LumpedMassMooring::checkpoint(StateArchive& a) {
+  a.expect_size(lines_.size(), "mooring lines");
+  for (LumpedMassLine& l : lines_) l.checkpoint(a);
+  a.io(break_time_s_);
+  a.io(break_tension_N_);
+  a.io(tensions_);
+  a.io(events_);
+}
+
 }  // namespace fowt::mooring

@@ -75,6 +75,9 @@ class LumpedMassMooring final : public MooringModel {
   /// Breaks line i at the first commit whose fairlead tension exceeds tension_N.
   void set_breaking_tension(std::size_t i, double tension_N);
   const std::vector<LineEvent>& events() const override { return events_; }
+  /// Every line's committed and trial states and the failures (the one-line quasi-static models
+  /// for linearise hold no state).
+  void checkpoint(StateArchive& a) override;
 
   const LumpedMassLine& line(std::size_t i) const { return lines_[i]; }
   LumpedMassLine& line(std::size_t i) { return lines_[i]; }

@@ -5,6 +5,7 @@
 
 #include "core/linear_contribution.hpp"
 #include "core/rigid_motion.hpp"
+#include "core/state_archive.hpp"
 #include "core/wrench.hpp"
 #include "mooring/line_failure.hpp"
 
@@ -53,6 +54,9 @@ class MooringModel {
     (void)node;
     return Vec3::Zero();
   }
+  /// Saves or restores the states the model carries between steps (committed nodes, failures,
+  /// the last solution each solve starts from), for checkpoints. Default: none.
+  virtual void checkpoint(StateArchive& a) { (void)a; }
   /// Line failures so far, in order (line_failure.hpp). Default: none.
   virtual const std::vector<LineEvent>& events() const {
     static const std::vector<LineEvent> none;

@@ -240,4 +240,18 @@ std::vector<Vec3> QuasiStaticMooring::line_shape(std::size_t i, const std::vecto
   return out;
 }
 
+void QuasiStaticMooring::checkpoint(StateArchive& a) {
+  a.expect_size(lines_.size(), "mooring lines");
+  a.io(broken_);
+  a.io(break_time_);
+  a.io(events_);  // plain data per event
+  for (LineState& s : state_) {
+    mooring::checkpoint(a, s.solution);
+    a.io(s.l_m);
+    a.io(s.h_m);
+    a.io(s.e);
+  }
+  a.io(tensions_);
+}
+
 }  // namespace fowt::mooring

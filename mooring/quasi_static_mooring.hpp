@@ -65,6 +65,8 @@ class QuasiStaticMooring final : public MooringModel {
   /// its fairlead tension at `body` exceeds its breaking strength (line_failure.hpp).
   void accept(double t_s, const RigidMotion& body) override;
   const std::vector<LineEvent>& events() const override { return events_; }
+  /// Failures, and each line's last solution (the next solve's start) and tensions.
+  void checkpoint(StateArchive& a) override;
   /// Whether line i has broken (committed by `accept`), and when [s] (NaN if not broken).
   bool broken(std::size_t i) const { return broken_[i]; }
   double break_time(std::size_t i) const { return break_time_[i]; }
