@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,8 +17,11 @@
 #include "apps/cli_options.hpp"
 #include "apps/commands.hpp"
 #include "apps/interrupt.hpp"
+#include "apps/run_checkpoint.hpp"
 #include "apps/thread_budget.hpp"
 #include "core/error.hpp"
+#include "core/state_archive.hpp"
+#include "io/checkpoint_file.hpp"
 #include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 #include "io/openfast_deck.hpp"
@@ -32,18 +37,35 @@ namespace {
 
 struct RunArgs {
   std::string case_path;
-  std::string out_dir = ".";
+  std::string out_dir;                 ///< -o; empty: the current folder (a restart: its checkpoint's)
   bool quiet = false;
   std::vector<std::string> overrides;  ///< --set key.path=VALUE
   int threads = 0;                     ///< --threads; 0: default_threads()
   std::vector<std::string> allow;      ///< an OpenFAST deck's approximations (--allow)
   std::string hydro;                   ///< --hydro strip
+  double checkpoint_every_s = 0.0;     ///< --checkpoint-every T (simulated s); 0: none
+  std::string restart;                 ///< --restart FILE.chk
 };
 
 /// The options `run` and `check` share (`check` takes `run`'s command line, writes nothing).
 std::shared_ptr<RunArgs> add_run_options(CLI::App& cmd, bool check) {
   auto a = std::make_shared<RunArgs>();
-  add_input_file(cmd, a->case_path, "CASE.yaml", "the case file (docs/case_format.md), or an OpenFAST deck DECK.fst (docs/openfast_import.md)");
+  const std::string case_help = "the case file (docs/case_format.md), or an OpenFAST deck DECK.fst (docs/openfast_import.md)";
+  if (check) {
+    add_input_file(cmd, a->case_path, "CASE.yaml", case_help);
+  } else {
+    // Optional with --restart: the checkpoint names its case.
+    cmd.add_option("CASE.yaml", a->case_path, case_help + "; with --restart, optional (the checkpoint's case)")->type_name("");
+    cmd.add_option("--checkpoint-every", a->checkpoint_every_s,
+                   "write the whole state of the run to DIR/<case>.chk every T simulated seconds (on the first "
+                   "output row at or after each multiple of T; the previous one is replaced whole)")
+        ->type_name("T")
+        ->check(CLI::PositiveNumber);
+    cmd.add_option("--restart", a->restart,
+                   "continue the run saved in FILE.chk: the case (the checkpoint's, or CASE.yaml with the same "
+                   "--set values) must be the one it ran; the .out is continued from the checkpoint's row")
+        ->type_name("FILE.chk");
+  }
   add_case_overrides(cmd, a->overrides);
   add_deck_options(cmd, a->allow, a->hydro);
   if (check) {
@@ -121,14 +143,46 @@ void print_warnings(const io::LoadedCase& c) {
   for (const std::string& w : c.warnings) std::fprintf(stderr, "fowtsim: warning: %s\n", w.c_str());
 }
 
-int run_case(const RunArgs& a) {
+int run_case(RunArgs a) {
   const auto t_read = std::chrono::steady_clock::now();
+  // A restart: the checkpoint read and checked first; it names its case, its --set values and
+  // where its rows are.
+  std::optional<io::Checkpoint> chk;
+  if (!a.restart.empty()) {
+    chk = io::read_checkpoint(a.restart);
+    if (a.case_path.empty()) {
+      a.case_path = chk->info.case_path;
+      a.overrides = chk->info.overrides;
+      a.allow = chk->info.allow;
+      a.hydro = chk->info.hydro;
+    }
+    if (a.out_dir.empty()) a.out_dir = fs::path(chk->info.out_path).parent_path().string();
+    if (a.checkpoint_every_s == 0.0) a.checkpoint_every_s = chk->info.checkpoint_every_s;
+  }
+  if (a.case_path.empty()) throw InputError("run: CASE.yaml is required (or --restart FILE.chk)");
+  if (a.out_dir.empty()) a.out_dir = ".";
+  if (!std::isfinite(a.checkpoint_every_s) || a.checkpoint_every_s < 0.0)
+    throw InputError("run: --checkpoint-every: expected a positive number of simulated seconds");
   const io::LoadedCase c = io::load_any_case(a.case_path, a.overrides, deck_options("run", a.allow, a.hydro));
+  const std::string model_hash = io::checkpoint_model_hash(c);
+  if (chk && chk->info.model_hash != model_hash)
+    throw InputError("run --restart " + a.restart + ": the checkpoint is of another model (model hash " +
+                     chk->info.model_hash + ", " + a.case_path + " with these --set values and data files: " +
+                     model_hash + "); it was written for " + chk->info.case_path +
+                     (chk->info.overrides.empty() ? "" : " with --set values") + ": restart with the same case, its files and --set values");
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_read).count();
   print_warnings(c);  // even with --quiet: they say how the case was read
   coupling::SystemDefinition sys = c.system;
   sys.sim.threads = a.threads > 0 ? a.threads : default_threads();
   analysis::Simulation sim(sys);
+  const bool checkpoints = chk || a.checkpoint_every_s > 0.0;
+  if (checkpoints) {
+    const std::string opt = chk ? "--restart" : "--checkpoint-every";
+    if (const std::string why = sim.checkpoint_refusal(); !why.empty()) throw InputError("run " + opt + ": " + why);
+    if (sys.out.format != coupling::OutputFormat::text)
+      throw InputError("run " + opt + ": only a text .out can be continued by a restart (outputs.format: text); a "
+                       "binary .outb is written whole at the end");
+  }
   io::require_output_dir(a.out_dir, "run");
   const std::string stem = fs::path(a.case_path).stem().string();
   // <case>.out, or <case>.outb with outputs.format: binary (io/output_table.hpp).
@@ -146,15 +200,54 @@ int run_case(const RunArgs& a) {
   // The rows go to a temporary file beside the .out, renamed to it at the end (or at a numerical
   // failure, with the rows so far): a reader never sees a half-written .out.
   io::StagedOutput staged(out_path, "run");
-  const std::unique_ptr<io::TimeSeriesWriter> out = io::make_time_series_writer(sys.out.format, staged.write_path(), title, out_path);
+  // A restart continues the rows written up to its checkpoint: copied from the .out (or the .part
+  // a killed run left) into the new file, which is appended to.
+  std::string rows_from;
+  std::optional<io::OutAppend> append;
+  if (chk) {
+    rows_from = continue_rows(chk->info, staged.write_path(), a.restart);
+    append = io::OutAppend{chk->info.out_bytes, chk->info.out_fnv1a};
+  }
+  io::OpenFastOutWriter* text_writer = nullptr;
+  std::unique_ptr<io::TimeSeriesWriter> out;
+  if (checkpoints) {
+    auto w = std::make_unique<io::OpenFastOutWriter>(staged.write_path(), title, out_path, append);
+    text_writer = w.get();
+    out = std::move(w);
+  } else {
+    out = io::make_time_series_writer(sys.out.format, staged.write_path(), title, out_path);
+  }
   io::TimeSeriesWriter& writer = *out;
+  std::optional<CheckpointWriter> chk_writer;
+  if (a.checkpoint_every_s > 0.0) {
+    io::CheckpointInfo base;
+    base.fowtsim_version = FOWT_VERSION;
+    base.model_hash = model_hash;
+    base.case_path = fs::absolute(a.case_path).lexically_normal().string();
+    base.overrides = a.overrides;
+    base.allow = a.allow;
+    base.hydro = a.hydro;
+    base.out_path = fs::absolute(out_path).lexically_normal().string();
+    base.out_part_path = fs::absolute(staged.write_path()).lexically_normal().string();
+    chk_writer.emplace((fs::path(a.out_dir) / (stem + ".chk")).string(), a.checkpoint_every_s, base,
+                       chk ? chk->info.time_s : 0.0, sys.sim.dt_s);
+  }
   const bool bar = !a.quiet && isatty(fileno(stderr));
   if (!a.quiet) sim.on_event([](const std::string& e) { std::fprintf(stderr, "\nfowtsim: event: %s\n", e.c_str()); });
   analysis::RunSummary s;
   const InterruptGuard interrupts;  // Ctrl-C, SIGTERM: the run ends at the next step, its files whole
   try {
-    s = sim.run(writer, bar ? std::function<void(double)>(progress_bar) : std::function<void(double)>(),
-                [] { return interrupt_signal() != 0; });
+    const std::function<void(double)> progress = bar ? std::function<void(double)>(progress_bar) : std::function<void(double)>();
+    const std::function<bool()> stop = [] { return interrupt_signal() != 0; };
+    std::function<void()> after_row;
+    if (chk_writer) after_row = [&] { chk_writer->after_row(sim, *text_writer); };
+    if (chk) {
+      StateArchive state(chk->state, a.restart);
+      sim.resume(state, &writer);
+      s = sim.run_resumed(progress, stop, after_row);
+    } else {
+      s = sim.run(writer, progress, stop, after_row);
+    }
   } catch (const NumericalError& e) {
     if (bar) std::fputc('\n', stderr);
     writer.close();
@@ -166,8 +259,20 @@ int run_case(const RunArgs& a) {
   }
   writer.close();
   staged.commit();
+  // The rows of a killed run were continued from its .part: it is stale now.
+  if (chk && rows_from != fs::absolute(out_path).lexically_normal().string() && rows_from == chk->info.out_part_path) {
+    std::error_code ec;
+    fs::remove(rows_from, ec);
+  }
   for (const std::string& n : writer.notes()) std::fprintf(stderr, "fowtsim: note: %s\n", n.c_str());
-  write_whole(sum_path, [&](std::ostream& f) { write_summary(f, a, c, s, read_s); });
+  write_whole(sum_path, [&](std::ostream& f) {
+    write_summary(f, a, c, s, read_s);
+    if (chk) f << "restarted_from: " << a.restart << " at t = " << chk->info.time_s << " s\n";
+    if (chk_writer && chk_writer->written() > 0)
+      f << "checkpoints: " << chk_writer->written() << " written to " << chk_writer->path() << ", the last at t = "
+        << chk_writer->last_time_s() << " s, " << chk_writer->last_bytes() << " bytes\n"
+        << "checkpoint_wall_s: " << chk_writer->wall_s() << "\n";
+  });
   if (!s.event_log.empty()) {
     // The events table: one row per event, for scripts and plots.
     write_whole(ev_path, [&](std::ostream& ev) {

@@ -10,16 +10,19 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/output_file.hpp"
 
 namespace fowt::io {
 
-OpenFastOutWriter::OpenFastOutWriter(const std::string& path, std::vector<std::string> title_lines, std::string shown_path)
-    : title_(std::move(title_lines)), path_(shown_path.empty() ? path : std::move(shown_path)) {
+OpenFastOutWriter::OpenFastOutWriter(const std::string& path, std::vector<std::string> title_lines, std::string shown_path,
+                                     std::optional<OutAppend> append)
+    : title_(std::move(title_lines)), path_(shown_path.empty() ? path : std::move(shown_path)),
+      append_(append.has_value()), bytes_(append ? append->bytes : 0), fnv_(append ? append->fnv1a : kFnv1aOffset) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError("cannot write " + path_ + ": it is a folder");
   errno = 0;
-  f_ = std::fopen(path.c_str(), "w");
+  f_ = std::fopen(path.c_str(), append_ ? "a" : "w");
   if (!f_) throw InputError("cannot write " + path_ + ": " + os_error());
   std::setvbuf(f_, nullptr, _IONBF, 0);  // write_pending() hands whole rows to the OS in one write
   pending_.reserve(kChunkBytes + 4096);
@@ -53,6 +56,7 @@ void OpenFastOutWriter::close() {
 }
 
 void OpenFastOutWriter::begin(const std::vector<coupling::ChannelInfo>& channels) {
+  if (append_) return;  // the header is in the file already
   pending_ += '\n';
   for (const auto& t : title_) pending_ += t + "\n";
   pending_ += '\n';
@@ -81,6 +85,8 @@ void OpenFastOutWriter::write_pending() {
   if (!f_) check();
   errno = 0;
   if (!pending_.empty() && std::fwrite(pending_.data(), 1, pending_.size(), f_) != pending_.size()) check();
+  bytes_ += pending_.size();
+  fnv_ = fnv1a_continue(fnv_, pending_.data(), pending_.size());
   pending_.clear();
   last_write_ = std::chrono::steady_clock::now();
   check();
