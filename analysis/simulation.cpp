@@ -292,11 +292,11 @@ void Simulation::checkpoint(StateArchive& a) {
   a.section("simulation");
   DynamicState& s = st.s;
   a.io(s.t_s);
+  a.expect_size(static_cast<std::size_t>(platform_->n_pos()), "positions q");
   a.io(s.q);
+  a.expect_size(static_cast<std::size_t>(platform_->n_vel()), "velocities v");
   a.io(s.v);
   a.io(s.a);
-  if (s.q.size() != platform_->n_pos() || s.v.size() != platform_->n_vel() || s.a.size() != platform_->n_vel())
-    throw InputError("checkpoint: the state's size does not match the model's");
   a.io(st.n);
   a.io(st.n_events);
   a.io(st.n_flood_events);
@@ -307,9 +307,7 @@ void Simulation::checkpoint(StateArchive& a) {
   analysis::checkpoint(a, torque_override_);
   analysis::checkpoint(a, pitch_override_);
   std::get<HhtIntegrator>(st.integ).checkpoint(a);
-  bool has_control = static_cast<bool>(control_);
-  a.io(has_control);
-  if (has_control != static_cast<bool>(control_)) throw InputError("checkpoint: a controller where the model has none, or none where it has one");
+  a.expect_size(control_ ? 1 : 0, "controllers");
   if (control_) control_->checkpoint(a);
   platform_->checkpoint(a);
   a.section("end");

@@ -44,6 +44,7 @@ struct RunArgs {
   std::vector<std::string> allow;      ///< an OpenFAST deck's approximations (--allow)
   std::string hydro;                   ///< --hydro strip
   double checkpoint_every_s = 0.0;     ///< --checkpoint-every T (simulated s); 0: none
+  CLI::Option* checkpoint_every = nullptr;  ///< to tell a given 0 from none
   std::string restart;                 ///< --restart FILE.chk
 };
 
@@ -56,11 +57,11 @@ std::shared_ptr<RunArgs> add_run_options(CLI::App& cmd, bool check) {
   } else {
     // Optional with --restart: the checkpoint names its case.
     cmd.add_option("CASE.yaml", a->case_path, case_help + "; with --restart, optional (the checkpoint's case)")->type_name("");
-    cmd.add_option("--checkpoint-every", a->checkpoint_every_s,
-                   "write the whole state of the run to DIR/<case>.chk every T simulated seconds (on the first "
-                   "output row at or after each multiple of T; the previous one is replaced whole)")
-        ->type_name("T")
-        ->check(CLI::PositiveNumber);
+    a->checkpoint_every = cmd.add_option("--checkpoint-every", a->checkpoint_every_s,
+                                         "write the whole state of the run to DIR/<case>.chk every T simulated "
+                                         "seconds (on the first output row at or after each multiple of T; the "
+                                         "previous one is replaced whole)")
+                              ->type_name("T");
     cmd.add_option("--restart", a->restart,
                    "continue the run saved in FILE.chk: the case (the checkpoint's, or CASE.yaml with the same "
                    "--set values) must be the one it ran; the .out is continued from the checkpoint's row")
@@ -147,6 +148,10 @@ int run_case(RunArgs a) {
   const auto t_read = std::chrono::steady_clock::now();
   // A restart: the checkpoint read and checked first; it names its case, its --set values and
   // where its rows are.
+  if (a.checkpoint_every && a.checkpoint_every->count() > 0 &&
+      !(std::isfinite(a.checkpoint_every_s) && a.checkpoint_every_s > 0.0))
+    throw InputError("run: --checkpoint-every: expected a positive number of simulated seconds, got " +
+                     a.checkpoint_every->as<std::string>());
   std::optional<io::Checkpoint> chk;
   if (!a.restart.empty()) {
     chk = io::read_checkpoint(a.restart);
@@ -161,8 +166,6 @@ int run_case(RunArgs a) {
   }
   if (a.case_path.empty()) throw InputError("run: CASE.yaml is required (or --restart FILE.chk)");
   if (a.out_dir.empty()) a.out_dir = ".";
-  if (!std::isfinite(a.checkpoint_every_s) || a.checkpoint_every_s < 0.0)
-    throw InputError("run: --checkpoint-every: expected a positive number of simulated seconds");
   const io::LoadedCase c = io::load_any_case(a.case_path, a.overrides, deck_options("run", a.allow, a.hydro));
   const std::string model_hash = io::checkpoint_model_hash(c);
   if (chk && chk->info.model_hash != model_hash)

@@ -1,5 +1,7 @@
 #include "coupling/control_loop.hpp"
 
+#include "core/error.hpp"
+
 namespace fowt::coupling {
 
 ControlLoop::ControlLoop(std::unique_ptr<control::Controller> controller, RotorCoupling& rotor)
@@ -49,7 +51,14 @@ void ControlLoop::checkpoint(StateArchive& a) {
   std::vector<double> x;
   if (a.saving()) x = ctrl_->save_state();
   a.io(x);
-  if (!a.saving()) ctrl_->restore_state(x);
+  if (a.saving()) return;
+  try {
+    ctrl_->restore_state(x);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {  // the controller's own check of what it is given
+    throw InputError("checkpoint: " + std::string(e.what()) + ": the file is corrupt or not from this case");
+  }
 }
 
 }  // namespace fowt::coupling

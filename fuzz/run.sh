@@ -40,6 +40,7 @@ seed_files() {
     state_space_excitation) find data -name '*.ssexctn' ;;
     out) find data tests -name '*.out' ;;
     outb) find data -name '*.outb' -size -200k ;;
+    checkpoint) find tests/fuzz_regressions/checkpoint -name '*.chk' ;;
     wave_elevation) find data tests \( -name '*Elev*' -o -name '*.out' \) -type f ;;
     deck_fst) find data -name '*.fst' ;;
     deck_elastodyn) find data -name '*ElastoDyn.dat' ;;

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/aerodyn_airfoil.hpp"
 #include "io/aerodyn_blade.hpp"
 #include "io/case_file.hpp"
@@ -95,6 +96,23 @@ void state_space_excitation(const std::string& b) {
   (void)io::read_state_space_excitation(as_file(b, "hull.ssexctn"));
 }
 void out_text(const std::string& b) { (void)io::read_output_table(as_file(b, "run.out")); }
+// A checkpoint as a user hands it to --restart; then the same bytes as the states of a file whose
+// header and checksum are right (so that the fields' reader is fuzzed too, not only the checksum).
+void checkpoint(const std::string& b) {
+  try {
+    (void)io::read_checkpoint(as_file(b, "run.chk"));
+  } catch (const InputError&) {
+  }
+  const std::uint32_t format = io::kCheckpointFormat, order = 0x01020304u;
+  const std::uint64_t size = b.size(), sum = io::fnv1a_continue(io::kFnv1aOffset, b.data(), b.size());
+  std::string f = "FOWTCHK\n";
+  f.append(reinterpret_cast<const char*>(&format), sizeof format);
+  f.append(reinterpret_cast<const char*>(&order), sizeof order);
+  f.append(reinterpret_cast<const char*>(&size), sizeof size);
+  f.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  f += b;
+  (void)io::read_checkpoint(as_file(f, "wrapped.chk"));
+}
 void outb(const std::string& b) {
   (void)io::parse_openfast_binary("run.outb", std::vector<unsigned char>(b.begin(), b.end()));
 }
@@ -207,6 +225,7 @@ const std::vector<Target>& targets() {
        state_space_excitation},
       {"out", "OpenFAST text .out (read_output_table)", out_text},
       {"outb", "OpenFAST binary .outb (parse_openfast_binary)", outb},
+      {"checkpoint", "checkpoint FILE.chk of run --restart (read_checkpoint)", checkpoint},
       {"wave_elevation", "wave elevation record (read_elevation_columns, read_elevation_channel)", wave_elevation},
       {"deck_fst", "OpenFAST deck: the .fst (load_any_case)", deck_fst},
       {"deck_elastodyn", "OpenFAST deck: its ElastoDyn file", deck_elastodyn},

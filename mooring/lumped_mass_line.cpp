@@ -364,22 +364,20 @@ double LumpedMassLine::relax(double duration_s) {
 }
 
 namespace {
-void checkpoint_state(StateArchive& a, LumpedMassState& s, std::size_t nodes) {
+void checkpoint_state(StateArchive& a, LumpedMassState& s) {
   a.io(s.time_s);
   a.expect_size(s.position_m.size(), "lumped-mass nodes");
   a.io(s.position_m);
+  a.expect_size(s.velocity_ms.size(), "lumped-mass node velocities");
   a.io(s.velocity_ms);
   a.io(s.broken);
-  if (s.position_m.size() != nodes || s.velocity_ms.size() != nodes)
-    throw InputError("checkpoint: a lumped-mass line's node count does not match the model's");
 }
 }  // namespace
 
 void LumpedMassLine::checkpoint(StateArchive& a) {
   a.section("line " + line_.name);
-  const std::size_t nodes = committed_.position_m.size();
-  checkpoint_state(a, committed_, nodes);
-  checkpoint_state(a, trial_, trial_.position_m.size());
+  checkpoint_state(a, committed_);
+  checkpoint_state(a, trial_);
   a.io(trial_valid_);
   a.io(trial_t_);
   a.io(trial_fairlead_);

@@ -45,7 +45,9 @@ struct Subcommand {
 
 // Every option of every subcommand, with the spelling the hand-written parsers accepted.
 const std::vector<Subcommand> kSubcommands = {
-    {"run", {"CASE.yaml", "-o,--output DIR", "--set KEY.PATH=VALUE", "-q,--quiet", "--threads N"}},
+    {"run",
+     {"CASE.yaml", "-o,--output DIR", "--set KEY.PATH=VALUE", "-q,--quiet", "--threads N", "--checkpoint-every T",
+      "--restart FILE.chk"}},
     {"check", {"CASE.yaml", "-o,--output DIR", "--set KEY.PATH=VALUE", "-q,--quiet"}},
     {"mooring", {"CASE.yaml", "-o,--output DIR", "--range M", "--n N"}},
     {"modes", {"CASE.yaml", "-o,--output DIR"}},
@@ -84,7 +86,11 @@ TEST(CommandLine, EverySubcommandsHelpNamesItsOptions) {
   for (const Subcommand& s : kSubcommands) {
     const Output o = run(s.name + " --help");
     EXPECT_EQ(o.status, 0) << s.name << "\n" << o.err;
-    EXPECT_NE(o.out.find("Usage: fowtsim " + s.name + " [OPTIONS] " + s.options[0]), std::string::npos) << o.out;
+    // The input file, or [the input file] where it may be left out (run --restart FILE.chk).
+    const std::string usage = "Usage: fowtsim " + s.name + " [OPTIONS] ";
+    EXPECT_TRUE(o.out.find(usage + s.options[0]) != std::string::npos ||
+                o.out.find(usage + "[" + s.options[0] + "]") != std::string::npos)
+        << o.out;
     for (const std::string& opt : s.options) {
       const std::string entry = option_entry(o.out, opt);
       EXPECT_FALSE(entry.empty()) << s.name << ": no " << opt << " in\n" << o.out;
