@@ -22,6 +22,6 @@ for i in $(seq 1 "$n"); do
   cw=$(sed -n 's/^checkpoint_wall_s: //p' "$out/chk$i/rated_jonswap.sum.txt")
   count=${line%% written*}
   bytes=$(stat -c %s "$out/chk$i/rated_jonswap.chk")
-  /usr/bin/python3 -c "import sys; p,c,cw,k,b=map(float,sys.argv[1:]); print(f'run {int(sys.argv[6])}: {b/1024:.1f} KiB a checkpoint, {1e3*cw/k:.2f} ms to write one ({int(k)} written); run wall {p:.2f} s without, {c:.2f} s with ({100*(c-p)/p:+.1f} %)')" \
+  /usr/bin/python3 -c "import sys; p,c,cw,k,b=map(float,sys.argv[1:6]); print(f'run {int(sys.argv[6])}: {b/1024:.1f} KiB a checkpoint, {1e3*cw/k:.2f} ms to write one ({int(k)} written); run wall {p:.2f} s without, {c:.2f} s with ({100*(c-p)/p:+.1f} %)')" \
     "$plain" "$chk" "$cw" "$count" "$bytes" "$i"
 done
