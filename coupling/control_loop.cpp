@@ -1,5 +1,7 @@
 #include "coupling/control_loop.hpp"
 
+#include "core/error.hpp"
+
 namespace fowt::coupling {
 
 ControlLoop::ControlLoop(std::unique_ptr<control::Controller> controller, RotorCoupling& rotor)
@@ -42,5 +44,21 @@ std::optional<std::string> ControlLoop::after_step(double t, double omega, doubl
 }
 
 void ControlLoop::finish(double t, double omega, double wind) { ctrl_->finish(measure(t, omega, wind, 0.0)); }
+
+void ControlLoop::checkpoint(StateArchive& a) {
+  a.section("controller");
+  a.io(next_sample_s_);
+  std::vector<double> x;
+  if (a.saving()) x = ctrl_->save_state();
+  a.io(x);
+  if (a.saving()) return;
+  try {
+    ctrl_->restore_state(x);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {  // the controller's own check of what it is given
+    throw InputError("checkpoint: " + std::string(e.what()) + ": the file is corrupt or not from this case");
+  }
+}
 
 }  // namespace fowt::coupling
