@@ -22,6 +22,7 @@
 #include "core/error.hpp"
 #include "core/state_archive.hpp"
 #include "io/checkpoint_file.hpp"
+#include "analysis/run_estimate.hpp"
 #include "analysis/simulation.hpp"
 #include "io/case_file.hpp"
 #include "io/openfast_deck.hpp"
@@ -153,6 +154,23 @@ void print_warnings(const io::LoadedCase& c) {
   for (const std::string& w : c.warnings) std::fprintf(stderr, "fowtsim: warning: %s\n", w.c_str());
 }
 
+/// Before the run (issue #25 item 6): its cost said when it is large, and an output that cannot fit
+/// the free space of its folder refused (exit 2, nothing simulated).
+void check_resources(const analysis::RunEstimate& e, const std::string& out_dir) {
+  for (const std::string& w : analysis::estimate_warnings(e)) std::fprintf(stderr, "fowtsim: warning: %s\n", w.c_str());
+  std::error_code ec;
+  const fs::space_info sp = fs::space(out_dir, ec);
+  if (!ec && e.output_bytes > static_cast<double>(sp.available)) {
+    char rows[64];
+    std::snprintf(rows, sizeof rows, "%.3g", e.rows);
+    throw InputError("run: the output would take about " + analysis::byte_text(e.output_bytes) + " (" + rows + " rows of " +
+                     std::to_string(e.channels) + " channels) and " + out_dir + " has " +
+                     analysis::byte_text(static_cast<double>(sp.available)) +
+                     " free: shorten simulation.t_end, raise outputs.decimation, choose fewer channels or write "
+                     "outputs.format: binary_int16");
+  }
+}
+
 int run_case(RunArgs a) {
   const auto t_read = std::chrono::steady_clock::now();
   // A restart: the checkpoint read and checked first; it names its case, its --set values and
@@ -196,6 +214,7 @@ int run_case(RunArgs a) {
                        "binary .outb is written whole at the end");
   }
   io::require_output_dir(a.out_dir, "run");
+  check_resources(analysis::estimate_run(sys, sim.channels().size()), a.out_dir);
   const std::string stem = fs::path(a.case_path).stem().string();
   // <case>.out, or <case>.outb with outputs.format: binary (io/output_table.hpp).
   const std::string out_path = (fs::path(a.out_dir) / (stem + io::output_extension(sys.out.format))).string();
@@ -344,9 +363,12 @@ Action add_check(CLI::App& cli) {
     coupling::SystemDefinition sys = c.system;
     sys.sim.threads = default_threads();  // the wave-kinematics cache is built as for a run
     analysis::Simulation sim(sys);
+    const analysis::RunEstimate e = analysis::estimate_run(sys, sim.channels().size());
+    for (const std::string& w : analysis::estimate_warnings(e)) std::fprintf(stderr, "fowtsim: warning: %s\n", w.c_str());
     char valid[512];
-    std::snprintf(valid, sizeof valid, "%s: valid (%zu hull members, %zu output channels)", a->case_path.c_str(),
-                  c.system.hull.members.size(), sim.channels().size());
+    std::snprintf(valid, sizeof valid, "%s: valid (%zu hull members, %zu output channels; a run: %.3g steps, %s of output, %zu wave components)",
+                  a->case_path.c_str(), c.system.hull.members.size(), sim.channels().size(), e.steps,
+                  analysis::byte_text(e.output_bytes).c_str(), e.wave_components);
     if (!a->print) {
       std::printf("%s\n", valid);
       return 0;

@@ -18,7 +18,8 @@ void read_simulation(const Node& n, coupling::SystemDefinition& sys) {
   coupling::SimulationOptions& o = sys.sim;
   o.dt_s = n.positive("dt");
   o.t_end_s = n.positive("t_end");
-  if (std::isfinite(o.dt_s) && std::isfinite(o.t_end_s) && o.dt_s > o.t_end_s)
+  // Compared only when both are valid (a t_end of -10 is one mistake, not also "dt exceeds it").
+  if (std::isfinite(o.dt_s) && std::isfinite(o.t_end_s) && o.t_end_s > 0.0 && o.dt_s > 0.0 && o.dt_s > o.t_end_s)
     n.error_at("dt", "must not exceed t_end");
   sys.wave_discretisation.seed = n.unsigned_integer("seed", 1);  // 0 .. 2^64 - 1, read exactly
   if (sys.wave_discretisation.repeat_period_s > 1e299)

@@ -371,7 +371,6 @@ TEST_F(BadInput, SeveralErrorsReportedAtOnce) {
   ASSERT_EQ(r.status, 2) << "signal " << r.signal << "\n" << r.err;
   const std::vector<std::pair<std::string, std::string>> expected = {
       {"water_dept", "environment.water_dept: unknown key"},
-      {"water_dept", "environment.water_depth: missing"},
       {"diameter: -10", "platform.hull.members[0].diameter: must be > 0"},
       {"mass: heavy", "platform.masses[0].mass: expected a number, got 'heavy'"},
       {"chian", "mooring.lines[0].type: unknown line type 'chian'"},
@@ -382,4 +381,6 @@ TEST_F(BadInput, SeveralErrorsReportedAtOnce) {
     const std::string where = path + ":" + std::to_string(line_of(text, at)) + ": " + msg;
     EXPECT_NE(r.err.find(where), std::string::npos) << "expected '" << where << "' in:\n" << r.err;
   }
+  // One message per mistake (issue #21 item 6): the misspelt water_dept is not also "missing".
+  EXPECT_EQ(r.err.find("environment.water_depth: missing"), std::string::npos) << r.err;
 }

@@ -97,7 +97,8 @@ TEST(IntegerRange, TowerElementsPastTheRangeOfAnInt) {
     FAIL() << "accepted n_elements = 4294967316";
   } catch (const fowt::InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("tower_oc4.yaml:"), std::string::npos) << m;
+    // A value given by --set is blamed on the argument (issue #21 item 6), not on a line of tower_oc4.yaml.
+    EXPECT_EQ(m.rfind("--set tower.n_elements=4294967316: ", 0), 0u) << m;
     EXPECT_NE(m.find(": tower.n_elements: '4294967316' is out of range"), std::string::npos) << m;
   }
 }

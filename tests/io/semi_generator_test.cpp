@@ -330,7 +330,8 @@ TEST(SemiGeneratorBadInput, FreeboardNotPositive) {
 TEST(SemiGeneratorBadInput, MassModesAndTypos) {
   const std::string e = input_error(replaced(kSemi, "total: 1.3473e7,", "totl: 1.3473e7,"));
   EXPECT_NE(e.find("semi.yaml:13: platform.semi.mass.totl"), std::string::npos) << e;   // unknown key, suggestion
-  EXPECT_NE(e.find("platform.semi.mass.total: give either total"), std::string::npos) << e;
+  // One mistake, one message (issue #21 item 6): the key meant is not also reported missing.
+  EXPECT_EQ(e.find("platform.semi.mass.total: give either total"), std::string::npos) << e;
   const std::string e2 = input_error(replaced(kSemi, "  semi:\n", "  masses: []\n  semi:\n"));
   EXPECT_NE(e2.find("platform.masses: not with platform.semi"), std::string::npos) << e2;
 }

@@ -59,7 +59,8 @@ def test_copy_is_independent():
         ("simulation.dt", [1, 2], ["simulation.dt"]),
         ("simulation.dt", math.nan, ["simulation.dt", "finite"]),
         ("environment.waves.0.hs", math.inf, ["environment.waves[0].hs", "finite"]),
-        ("platform.hull.members.3.cd", float("nan"), ["platform.hull.members[3].cd", "oc4_platform.yaml", "finite"]),
+        # A value set (as by --set) is blamed on the setting, not on a line of oc4_platform.yaml.
+        ("platform.hull.members.3.cd", float("nan"), ["platform.hull.members[3].cd", "--set platform.hull.members.3.cd=", "finite"]),
         ("simulation.dt", -0.1, ["simulation.dt"]),
     ],
 )
