@@ -31,6 +31,10 @@
 #include "apps/cli_options.hpp"
 #include "apps/commands.hpp"
 #include "apps/plot_runner.hpp"
+#include "apps/sweep_isolate.hpp"
+#include "apps/sweep_lock.hpp"
+#include "apps/sweep_queue.hpp"
+#include "apps/sweep_share.hpp"
 #include "apps/sweep_study.hpp"
 #include "apps/sweep_summary.hpp"
 #include "core/error.hpp"
@@ -139,9 +143,9 @@ void fatigue_metrics(const std::vector<double>& t, const MemorySink& out, const 
   r.metrics.push_back({"fatigue_duration_s", duration});
 }
 
-StageResult time_domain_stage(coupling::SystemDefinition sys, const StudyDefinition& st, const std::string& keep_out) {
+StageResult time_domain_stage(coupling::SystemDefinition sys, const StudyDefinition& st, std::size_t design, const std::string& keep_out) {
   StageResult r;
-  if (st.td_t_end_s > 0.0) sys.sim.t_end_s = st.td_t_end_s;
+  if (const double t_end = design_t_end(st, design); std::isfinite(t_end)) sys.sim.t_end_s = t_end;  // the DLC's, else the stage's
   // In one regular wave each channel's first harmonic is fitted too (the regular-wave RAO of the
   // ITTC seakeeping procedure): Wave1Elev is added as the phase reference.
   const bool regular = sys.waves.size() == 1 && sys.waves[0].kind == hydro::WaveKind::regular;
@@ -258,17 +262,18 @@ bool read_result(const fs::path& p, const std::string& key, StageResult& r) {
   return true;
 }
 
-int env_int(const char* a, const char* b, int fallback) {
-  for (const char* k : {a, b})
-    if (const char* v = std::getenv(k)) return std::atoi(v);
-  return fallback;
-}
-
 struct SweepArgs {
   std::string study_path;
   std::string out_override;  ///< -o: instead of the study's `output:`
   int threads = 0;           ///< --threads per process; 0: the study's `threads:`, else OpenMP's default
   bool plot = false, hdf5 = false, list = false;
+  int task = -1, tasks = -1;  ///< --task K --tasks N: a job-array task's share
+  bool merge = false;         ///< --merge: the summary from the designs' files, running none
+  bool isolate = false;       ///< --isolate: each design stage in a child process
+  double max_wall = 0.0;      ///< --max-wall S per design stage (implies --isolate)
+  std::string rank_dir;       ///< --rank-dir: a worker rank's own folder (MPI queue), %r the rank
+  std::string schedule = "auto";  ///< --schedule auto|dynamic|static under mpirun
+  std::string child;          ///< --child N,STAGE,FILE (internal): one design stage, for --isolate
 };
 
 /// What the stages of every design share.
@@ -277,6 +282,9 @@ struct SweepContext {
   fs::path dir;             ///< OUTPUT/designs: one file per design and stage
   std::string stage_td;     ///< the time-domain settings, part of its stage key
   std::string filter_text;  ///< the filters, part of its stage key
+  bool isolate = false;     ///< stages in child processes (sweep_isolate.hpp)
+  double max_wall = 0.0;
+  std::string study_path;   ///< for the child's command line
 };
 
 /// Stages computed, reused from an earlier run, failed.
@@ -341,6 +349,28 @@ void finish_stage(const fs::path& p, const std::string& key, const StageResult& 
   }
 }
 
+/// Design i's stage `stage` ("linear", "time_domain") computed in a child process (--isolate): its
+/// result, or "failed: <why>" when the child crashed or ran past --max-wall (`transient`: such a
+/// failure is recorded but not reused, a rerun tries the stage again).
+StageResult isolated_stage(const SweepContext& c, std::size_t i, const std::string& stage, bool& transient) {
+  const fs::path tmp = c.dir / (design_id(i) + "_" + stage + ".csv.child" + std::to_string(::getpid()));
+  const std::string why = run_child({self_executable(), "sweep", c.study_path, "-o", c.dir.parent_path().string(), "--child",
+                                     std::to_string(i + 1) + "," + stage + "," + tmp.string()},
+                                    c.max_wall);
+  StageResult r;
+  if (why.empty() && read_result(tmp, "child", r)) {
+    transient = false;
+  } else {
+    r = StageResult{};
+    r.status = "failed: " + (why.empty() ? std::string("the child process wrote no result") : why) +
+               " (the stage ran in a child process: --isolate)";
+    transient = true;
+  }
+  std::error_code ec;
+  fs::remove(tmp, ec);
+  return r;
+}
+
 /// The linear stage of a design: its file if it has the key, else computed.
 StageResult design_linear(const SweepContext& c, const std::string& id, DesignCase& d, StageCounts& n) {
   StageResult lin;
@@ -350,14 +380,15 @@ StageResult design_linear(const SweepContext& c, const std::string& id, DesignCa
     ++n.reused;
   } else {
     const auto t1 = std::chrono::steady_clock::now();
+    bool transient = false;
     try {
       if (!d.error.empty()) throw InputError(d.error);
-      lin = linear_stage(d.system());
+      lin = c.isolate ? isolated_stage(c, d.index, "linear", transient) : linear_stage(d.system());
     } catch (const Error& e) {
       lin = StageResult{};
       lin.status = std::string("failed: ") + e.what();
     }
-    finish_stage(p, key, lin, id + " linear", t1, n);
+    finish_stage(p, transient ? "retry " + key : key, lin, id + " linear", t1, n);
   }
   if (lin.status != "ok") ++n.failed;
   return lin;
@@ -392,18 +423,20 @@ void design_time_domain(const SweepContext& c, const std::string& id, DesignCase
   } else {
     const auto t1 = std::chrono::steady_clock::now();
     const std::string skip = filter_skip(c.st, lin);
+    bool transient = false;
     if (!skip.empty()) {
       td.status = skip;
     } else {
       try {
         if (!d.error.empty()) throw InputError(d.error);
-        td = time_domain_stage(d.system(), c.st, c.st.td_keep_outputs ? (c.dir / (id + ".out")).string() : std::string());
+        td = c.isolate ? isolated_stage(c, d.index, "time_domain", transient)
+                       : time_domain_stage(d.system(), c.st, d.index, c.st.td_keep_outputs ? (c.dir / (id + ".out")).string() : std::string());
       } catch (const Error& e) {
         td = StageResult{};
         td.status = std::string("failed: ") + e.what();
       }
     }
-    finish_stage(p, key, td, id + " time domain", t1, n);
+    finish_stage(p, transient ? "retry " + key : key, td, id + " time domain", t1, n);
   }
   if (td.status.rfind("failed", 0) == 0) ++n.failed;
 }
@@ -418,9 +451,9 @@ StageCounts run_design(const SweepContext& c, std::size_t i) {
   return n;
 }
 
-/// Every design's stages from their files into `summary`; false (and a line saying so) while a
-/// design's file is still missing: the designs of other ranks are still running.
-bool collect_summary(const StudyDefinition& st, const fs::path& dir, int rank, SweepSummary& summary) {
+/// Every design's stages from their files into `summary`; false while a design's file is missing
+/// (the designs of other tasks or ranks are still running), their names in `missing`.
+bool collect_summary(const StudyDefinition& st, const fs::path& dir, SweepSummary& summary, std::vector<std::string>& missing) {
   const std::size_t nd = st.design_values.size();
   std::vector<std::string>& stages = summary.stages;
   if (st.linear) stages.push_back("linear");
@@ -432,12 +465,10 @@ bool collect_summary(const StudyDefinition& st, const fs::path& dir, int rank, S
       const fs::path p = dir / (design_id(i) + "_" + stages[s] + ".csv");
       std::ifstream f(p);
       std::string l1;
-      if (!f || !std::getline(f, l1)) {
-        std::printf("designs of other ranks are still running: rank %d leaves the summary to the last one\n", rank);
-        return false;
-      }
-      read_result(p, l1.substr(6), all[i][s]);
+      if (!f || !std::getline(f, l1) || l1.rfind("# key ", 0) != 0 || !read_result(p, l1.substr(6), all[i][s]))
+        missing.push_back(p.filename().string());
     }
+  if (!missing.empty()) return false;
   std::set<std::string> seen;
   for (std::size_t s = 0; s < stages.size(); ++s)
     for (std::size_t i = 0; i < nd; ++i)
@@ -482,22 +513,6 @@ int write_summary_csv(const fs::path& sum, const std::string& study_path, const 
   return n_failed;
 }
 
-/// This process's share of the designs: design i is rank (i mod size)'s, for processes started by
-/// mpirun (OpenMPI, MPICH); all of them without.
-struct RankShare {
-  int rank = 0, size = 1;
-  std::vector<std::size_t> designs;
-};
-
-RankShare rank_share(std::size_t n_designs) {
-  RankShare r;
-  r.size = std::max(1, env_int("OMPI_COMM_WORLD_SIZE", "PMI_SIZE", 1));
-  r.rank = std::clamp(env_int("OMPI_COMM_WORLD_RANK", "PMI_RANK", 0), 0, r.size - 1);
-  for (std::size_t i = 0; i < n_designs; ++i)
-    if (static_cast<int>(i % static_cast<std::size_t>(r.size)) == r.rank) r.designs.push_back(i);
-  return r;
-}
-
 /// This process's thread budget: --threads, else the study's `threads:`, else OpenMP's default.
 int use_threads(int threads, const StudyDefinition& st) {
   if (threads <= 0 && st.threads > 0) threads = st.threads;
@@ -534,54 +549,80 @@ void list_designs(const StudyDefinition& st) {
   }
 }
 
-int run_sweep(const SweepArgs& a) {
-  const StudyDefinition st = read_study(a.study_path);  // `output: {hdf5: true}` checks that HDF5 is built in
-  if (a.list) {
-    list_designs(st);
-    return 0;
+/// The study's stages, in the summary's order.
+std::vector<std::string> study_stages(const StudyDefinition& st) {
+  std::vector<std::string> s;
+  if (st.linear) s.push_back("linear");
+  if (st.time_domain) s.push_back("time_domain");
+  return s;
+}
+
+std::string file_bytes(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+/// Design i's stage files present in `dir`: what a worker rank sends back, what rank 0 sends along.
+DesignFiles design_files(const StudyDefinition& st, const fs::path& dir, std::size_t i) {
+  DesignFiles f;
+  for (const std::string& s : study_stages(st)) {
+    const std::string name = design_id(i) + "_" + s + ".csv";
+    if (fs::exists(dir / name)) f.push_back({name, file_bytes(dir / name)});
   }
-  const bool hdf5 = a.hdf5 || st.hdf5;
-  const fs::path out = a.out_override.empty() ? fs::path(st.output_dir) : fs::path(a.out_override);
-  const SweepContext c{st, out / "designs",
-                       "td t_end=" + num(st.td_t_end_s) + " start=" + num(st.td_start_s) + " ch=" +
-                           [&] { std::string s; for (const auto& ch : st.td_channels) s += ch + ";"; return s; }() +
-                           fatigue_key(st),
-                       [&] { std::string s; for (const auto& f : st.filters) s += f.text + ";"; return s; }()};
-  io::require_output_dir(out.string(), "sweep");
-  io::require_output_dir(c.dir.string(), "sweep");
-  const std::size_t nd = st.design_values.size();
-  // Ranks work on their own files; the last to finish writes the summary.
-  const RankShare share = rank_share(nd);
-  const int used_threads = use_threads(a.threads, st);
-  std::printf("fowtsim sweep: %s: %zu designs (%s%s), rank %d of %d: %zu of them, %d thread(s)\n", a.study_path.c_str(),
-              nd, st.linear ? "linear" : "", st.time_domain ? (st.linear ? " + time domain" : "time domain") : "",
-              share.rank, share.size, share.designs.size(), used_threads);
-  std::fflush(stdout);
-  const auto t0 = std::chrono::steady_clock::now();
-  int computed = 0, reused = 0, failed = 0;
-  // A design's file not written (a full disk: OutputError) stops the study with it, after the loop:
-  // no exception may leave an OpenMP loop.
-  std::exception_ptr stop;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : computed, reused, failed)
-  for (std::size_t k = 0; k < share.designs.size(); ++k) {
-    try {
-      const StageCounts n = run_design(c, share.designs[k]);
-      computed += n.computed;
-      reused += n.reused;
-      failed += n.failed;
-    } catch (...) {
-#pragma omp critical(sweep_stop)
-      if (!stop) stop = std::current_exception();
+  return f;
+}
+
+/// `files` into `dir` (whole, by rename), except those whose bytes are there already.
+void put_design_files(const fs::path& dir, const DesignFiles& files) {
+  for (const auto& [name, bytes] : files) {
+    if (name.find('/') != std::string::npos || name.empty()) throw OutputError("sweep: a design file name '" + name + "' from another rank");
+    const fs::path p = dir / name;
+    if (fs::exists(p) && file_bytes(p) == bytes) continue;
+    const fs::path tmp = p.string() + ".tmp" + std::to_string(::getpid());
+    {
+      std::ofstream f = io::open_output(tmp.string(), "sweep");
+      f << bytes;
+      io::close_output(f, p.string());
     }
+    std::error_code ec;
+    fs::rename(tmp, p, ec);
+    if (ec) throw OutputError("cannot write " + p.string() + ": " + ec.message());
   }
-  if (stop) std::rethrow_exception(stop);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("rank %d: %d stage(s) computed, %d reused, in %.2f s wall\n", share.rank, computed, reused, wall);
-  SweepSummary summary;
-  if (!collect_summary(st, c.dir, share.rank, summary)) return 0;
+}
+
+/// `--child N,STAGE,FILE` (--isolate's child): design N's stage computed in this process, its
+/// result written to FILE with the key "child"; the parent writes the design's file.
+int run_child_stage(const SweepArgs& a, const StudyDefinition& st, const fs::path& out) {
+  std::stringstream ss(a.child);
+  std::string n, stage, file;
+  std::getline(ss, n, ',');
+  std::getline(ss, stage, ',');
+  std::getline(ss, file);
+  const long i = std::strtol(n.c_str(), nullptr, 10) - 1;
+  if (i < 0 || static_cast<std::size_t>(i) >= st.design_values.size() || (stage != "linear" && stage != "time_domain") || file.empty())
+    throw InputError("sweep: --child '" + a.child + "': expected DESIGN,linear|time_domain,FILE");
+  DesignCase d = load_design(st, static_cast<std::size_t>(i));
+  StageResult r;
+  try {
+    if (!d.error.empty()) throw InputError(d.error);
+    const std::string keep = st.td_keep_outputs ? (out / "designs" / (design_id(static_cast<std::size_t>(i)) + ".out")).string() : "";
+    r = stage == "linear" ? linear_stage(d.system()) : time_domain_stage(d.system(), st, d.index, keep);
+  } catch (const Error& e) {
+    r = StageResult{};
+    r.status = std::string("failed: ") + e.what();
+  }
+  write_result(file, "child", r);
+  return 0;
+}
+
+/// The summary (CSV, HDF5) and, with load cases, fatigue.csv and extremes.csv, from the designs'
+/// files; plots with --plot.
+int write_outputs(const SweepArgs& a, const StudyDefinition& st, const fs::path& out, bool hdf5, const SweepSummary& summary) {
   const fs::path sum = out / "summary.csv";
   const int n_failed = write_summary_csv(sum, a.study_path, st, summary);
-  std::printf("-> %s (%zu designs x %zu stage(s))\n", sum.string().c_str(), nd, summary.stages.size());
+  std::printf("-> %s (%zu designs x %zu stage(s))\n", sum.string().c_str(), st.design_values.size(), summary.stages.size());
   if (hdf5) {  // the same table, typed columns (docs/sweep.md)
     const fs::path h5 = out / "summary.h5";
     write_summary_hdf5(h5.string(), st, summary);
@@ -604,6 +645,175 @@ int run_sweep(const SweepArgs& a) {
   return 0;
 }
 
+DesignOutcome outcome_of(const SweepContext& c, std::size_t i) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const StageCounts n = run_design(c, i);
+  DesignOutcome o;
+  o.computed = n.computed;
+  o.reused = n.reused;
+  o.failed = n.failed;
+  o.busy_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return o;
+}
+
+/// Under mpirun, built with MPI: rank 0's work queue (apps/sweep_queue.hpp). Rank 0 writes OUTPUT;
+/// a worker keeps its files (and .out files) in its own folder (--rank-dir, else OUTPUT on its
+/// node) and sends every design's files to rank 0.
+int run_sweep_mpi(const SweepArgs& a, const StudyDefinition& st, const fs::path& out, const SweepContext& c0, bool hdf5,
+                  int threads) {
+  MpiSession mpi;
+  fs::path mine = out;
+  if (mpi.rank() > 0 && !a.rank_dir.empty()) {
+    std::string d = a.rank_dir;
+    for (std::size_t p; (p = d.find("%r")) != std::string::npos;) d.replace(p, 2, std::to_string(mpi.rank()));
+    mine = d;
+  }
+  // Set-up on every rank; if one fails, all stop (rank 0's message is the one printed).
+  std::unique_ptr<SweepLock> lock;
+  std::exception_ptr setup;
+  try {
+    io::require_output_dir(mine.string(), "sweep");
+    io::require_output_dir((mine / "designs").string(), "sweep");
+    if (mpi.rank() == 0) lock = std::make_unique<SweepLock>(out, "");
+  } catch (...) {
+    setup = std::current_exception();
+  }
+  if (!mpi.agree(!setup)) {
+    if (setup) std::rethrow_exception(setup);
+    return 2;  // another rank's set-up failed: it says why
+  }
+  SweepContext cr = c0;
+  cr.dir = mine / "designs";
+  const std::size_t nd = st.design_values.size();
+  std::vector<std::size_t> all(nd);
+  for (std::size_t i = 0; i < nd; ++i) all[i] = i;
+  const std::vector<std::size_t> order = cost_order(st, all);
+  if (mpi.rank() == 0) {
+    std::printf("fowtsim sweep: %s: %zu designs (%s%s), MPI work queue on rank 0 of %d, %d thread(s) a rank\n", a.study_path.c_str(), nd,
+                st.linear ? "linear" : "", st.time_domain ? (st.linear ? " + time domain" : "time domain") : "", mpi.size(), threads);
+    std::fflush(stdout);
+  }
+  QueueHooks h;
+  h.run_local = [&](std::size_t i) { return outcome_of(c0, i); };
+  h.cached = [&](std::size_t i) { return design_files(st, c0.dir, i); };
+  h.store = [&](std::size_t i, const DesignOutcome& o) {
+    (void)i;
+    put_design_files(c0.dir, o.files);
+  };
+  h.run_remote = [&](std::size_t i, const DesignFiles& have) {
+    put_design_files(cr.dir, have);  // rank 0's files of it: reused when their keys match
+    DesignOutcome o = outcome_of(cr, i);
+    o.files = design_files(st, cr.dir, i);
+    return o;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const QueueTotals t = run_work_queue(mpi, order, threads, h);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (mpi.rank() != 0) {
+    std::printf("rank %d: %d stage(s) computed, %d reused, in %.2f s wall; its results went to rank 0\n", mpi.rank(), t.computed,
+                t.reused, wall);
+    return 0;
+  }
+  double busy = 0.0;
+  std::string per;
+  for (int r = 0; r < mpi.size(); ++r) {
+    busy += t.busy_s[static_cast<std::size_t>(r)];
+    char b[96];
+    std::snprintf(b, sizeof b, "%s rank %d %d design(s) %.2f s", r ? "," : "", r, t.designs[static_cast<std::size_t>(r)],
+                  t.busy_s[static_cast<std::size_t>(r)]);
+    per += b;
+  }
+  std::printf("all ranks: %d stage(s) computed, %d reused, in %.2f s wall; busy:%s; efficiency %.1f %%\n", t.computed, t.reused, wall,
+              per.c_str(), wall > 0.0 ? 100.0 * busy / (wall * mpi.size() * threads) : 100.0);
+  if (!t.error.empty()) throw OutputError(t.error);
+  SweepSummary summary;
+  std::vector<std::string> missing;
+  if (!collect_summary(st, c0.dir, summary, missing))
+    throw Error("sweep: after the MPI queue, " + std::to_string(missing.size()) + " design file(s) missing, e.g. " + missing[0]);
+  return write_outputs(a, st, out, hdf5, summary);
+}
+
+int run_sweep(const SweepArgs& a) {
+  const StudyDefinition st = read_study(a.study_path);  // `output: {hdf5: true}` checks that HDF5 is built in
+  if (a.list) {
+    list_designs(st);
+    return 0;
+  }
+  const bool hdf5 = a.hdf5 || st.hdf5;
+  const fs::path out = a.out_override.empty() ? fs::path(st.output_dir) : fs::path(a.out_override);
+  SweepContext c{st, out / "designs",
+                 "td t_end=" + num(st.td_t_end_s) + " start=" + num(st.td_start_s) + " ch=" +
+                     [&] { std::string s; for (const auto& ch : st.td_channels) s += ch + ";"; return s; }() +
+                     fatigue_key(st),
+                 [&] { std::string s; for (const auto& f : st.filters) s += f.text + ";"; return s; }(),
+                 a.isolate || a.max_wall > 0.0, a.max_wall, a.study_path};
+  if (!a.child.empty()) return run_child_stage(a, st, out);
+  if (a.schedule != "auto" && a.schedule != "dynamic" && a.schedule != "static")
+    throw InputError("sweep: --schedule '" + a.schedule + "': expected auto, dynamic or static");
+  const std::size_t nd = st.design_values.size();
+  const bool array = a.tasks >= 0 || a.task >= 0 || std::getenv("SLURM_ARRAY_TASK_ID");
+  const bool dynamic = !array && !a.merge && a.schedule != "static" && launcher_size() > 1 && mpi_built() && mpi_launched();
+  if (a.schedule == "dynamic" && !dynamic)
+    throw InputError(std::string("sweep: --schedule dynamic: ") +
+                     (!mpi_built() ? "this fowtsim was built without MPI (install an MPI, e.g. libopenmpi-dev, and rebuild: FOWT_MPI)"
+                                   : array || a.merge ? "not with --task/--tasks, a Slurm array or --merge"
+                                                      : "start it with mpirun -n N (N >= 2)"));
+  const int used_threads = use_threads(a.threads, st);
+  if (dynamic) return run_sweep_mpi(a, st, out, c, hdf5, used_threads);
+  io::require_output_dir(out.string(), "sweep");
+  io::require_output_dir(c.dir.string(), "sweep");
+  if (a.merge) {  // the summary of a study whose tasks have all run
+    const SweepLock lock(out, "");
+    SweepSummary summary;
+    std::vector<std::string> missing;
+    if (!collect_summary(st, c.dir, summary, missing))
+      throw InputError("sweep --merge: " + std::to_string(missing.size()) + " design stage file(s) missing in " + c.dir.string() +
+                       " (" + missing[0] + (missing.size() > 1 ? ", ..." : "") +
+                       "): the tasks that own them have not finished; run them again (a task resumes) and merge then");
+    return write_outputs(a, st, out, hdf5, summary);
+  }
+  const SweepShare share = sweep_share(nd, a.task, a.tasks, true);
+  const std::string lock_name = share.kind == SweepShare::Kind::all ? ""
+                                : (share.kind == SweepShare::Kind::task ? "task-" : "rank-") + std::to_string(share.index) + "-of-" +
+                                      std::to_string(share.count);
+  const SweepLock lock(out, lock_name);
+  std::printf("fowtsim sweep: %s: %zu designs (%s%s), %s%s%zu of them, %d thread(s)%s\n", a.study_path.c_str(), nd,
+              st.linear ? "linear" : "", st.time_domain ? (st.linear ? " + time domain" : "time domain") : "", share.label().c_str(),
+              share.kind == SweepShare::Kind::all ? "" : ": ", share.designs.size(), used_threads,
+              c.isolate ? ", each stage in a child process" : "");
+  std::fflush(stdout);
+  const auto t0 = std::chrono::steady_clock::now();
+  int computed = 0, reused = 0, failed = 0;
+  // A design's file not written (a full disk: OutputError) stops the study with it, after the loop:
+  // no exception may leave an OpenMP loop.
+  std::exception_ptr stop;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : computed, reused, failed)
+  for (std::size_t k = 0; k < share.designs.size(); ++k) {
+    try {
+      const StageCounts n = run_design(c, share.designs[k]);
+      computed += n.computed;
+      reused += n.reused;
+      failed += n.failed;
+    } catch (...) {
+#pragma omp critical(sweep_stop)
+      if (!stop) stop = std::current_exception();
+    }
+  }
+  if (stop) std::rethrow_exception(stop);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string who = share.kind == SweepShare::Kind::all ? "this process" : share.label();
+  std::printf("%s: %d stage(s) computed, %d reused, in %.2f s wall\n", who.c_str(), computed, reused, wall);
+  SweepSummary summary;
+  std::vector<std::string> missing;
+  if (!collect_summary(st, c.dir, summary, missing)) {
+    std::printf("designs of other %s are still running (%zu stage file(s) missing): the last to finish writes the summary, "
+                "or `fowtsim sweep %s -o %s --merge` once all have run\n",
+                share.kind == SweepShare::Kind::task ? "tasks" : "ranks", missing.size(), a.study_path.c_str(), out.string().c_str());
+    return 0;
+  }
+  return write_outputs(a, st, out, hdf5, summary);
+}
+
 }  // namespace
 
 Action add_sweep(CLI::App& cli) {
@@ -621,7 +831,30 @@ Action add_sweep(CLI::App& cli) {
   add_plot(*cmd, a->plot, "the summary into OUTPUT/summary.png (studies of one or two parameters)");
   cmd->add_flag("--list", a->list, "print the designs (their columns and --set overrides) as CSV and stop, running none");
   cmd->add_flag("--hdf5", a->hdf5, "also OUTPUT/summary.h5, the same table for h5py/pandas (docs/sweep.md)");
+  cmd->add_option("--task", a->task,
+                  "run only the designs of task K of --tasks N (design i, counted from 0, is task i mod N's), as a job-array task "
+                  "does; without it, SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN of SLURM_ARRAY_TASK_COUNT when set. The last task "
+                  "to finish writes the summary (docs/sweep.md, \"Clusters\")")
+      ->type_name("K");
+  cmd->add_option("--tasks", a->tasks, "the number of tasks the designs are split into (with --task)")->type_name("N");
+  cmd->add_flag("--merge", a->merge,
+                "write the summary (and fatigue.csv, extremes.csv) from the designs' files in OUTPUT, running none; an error "
+                "naming the missing files while some task has not finished");
+  cmd->add_flag("--isolate", a->isolate,
+                "run each design stage in a child process: a crash (a DISCON library's) fails that design, not the study");
+  add_number(*cmd, "--max-wall", a->max_wall, "S",
+             "stop a design stage after S seconds of wall time, marking it failed (timeout); implies --isolate");
+  cmd->add_option("--rank-dir", a->rank_dir,
+                  "under mpirun with the MPI work queue: the folder where a worker rank (1, 2, ...) keeps its own design files "
+                  "and .out files, %r standing for the rank (default: OUTPUT, on the worker's node); rank 0 writes OUTPUT")
+      ->type_name("DIR");
+  cmd->add_option("--schedule", a->schedule,
+                  "under mpirun: dynamic (rank 0's work queue, largest expected cost first; needs a fowtsim built with MPI), "
+                  "static (design i to rank i mod size, every rank writing OUTPUT), auto (dynamic when built with MPI)")
+      ->type_name("auto|dynamic|static");
+  cmd->add_option("--child", a->child, "")->group("");  // --isolate's child: DESIGN,STAGE,FILE
   return [a] {
+    if (a->max_wall < 0.0 || !std::isfinite(a->max_wall)) throw InputError("sweep: --max-wall must be a number of seconds > 0");
     if (a->hdf5 && !io::hdf5_available())
       throw InputError("sweep: --hdf5: this fowtsim was built without HDF5 (install libhdf5-dev, re-run cmake and rebuild)");
     return run_sweep(*a);

@@ -144,10 +144,10 @@ LoadCaseTable expand_load_cases(const io::Node& n) {
     n.error_at("dlcs", "expected a list of load cases, e.g. [{dlc: \"1.2\", wind_mps: {from: 4, to: 24, step: 2}, seeds: 6}]");
     return t;
   }
-  bool any_yaw = false, any_event = false, any_line = false;
+  bool any_yaw = false, any_event = false, any_line = false, any_t_end = false;
   struct Row {
     std::string dlc;
-    double wind = NAN, hs = NAN, tp = NAN, prob = NAN, yaw = NAN, event = NAN;
+    double wind = NAN, hs = NAN, tp = NAN, prob = NAN, yaw = NAN, event = NAN, t_end = NAN;
     long seed = 0, line = 0;
     std::uint32_t rng = 0;
     std::vector<std::string> over;
@@ -156,7 +156,7 @@ LoadCaseTable expand_load_cases(const io::Node& n) {
   std::set<std::string> ids;
   for (const io::Node& d : dl.sequence()) {
     d.allow_only({"dlc", "wind_mps", "seeds", "probability", "safety_factor", "hs_m", "tp_s", "wind_model",
-                  "yaw_misalignment_deg", "grid_loss_time_s", "line", "break_time_s"});
+                  "yaw_misalignment_deg", "grid_loss_time_s", "line", "break_time_s", "t_end_s"});
     const std::string id = d.raw()["dlc"] && d.raw()["dlc"].IsScalar() ? d.raw()["dlc"].Scalar() : "";
     static const std::vector<std::string> known{"1.2", "1.6", "2.1", "6.1", "line_failure"};
     if (std::find(known.begin(), known.end(), id) == known.end()) {
@@ -245,6 +245,9 @@ LoadCaseTable expand_load_cases(const io::Node& n) {
     }
     const double hs_fixed = d.has("hs_m") ? d.positive("hs_m") : NAN, tp_fixed = d.has("tp_s") ? d.positive("tp_s") : NAN;
     if (d.has("hs_m") != d.has("tp_s")) d.error(std::string("give hs_m and tp_s together (a fixed sea for every bin of DLC ") + id + ")");
+    // The DLC's own run length (parked 10 min beside operating 1 h), instead of the stage's t_end.
+    const double t_end = d.has("t_end_s") ? d.positive("t_end_s") : NAN;
+    any_t_end = any_t_end || std::isfinite(t_end);
     t.dlcs.push_back(info);
     any_yaw = any_yaw || !yaws.empty();
     any_event = any_event || std::isfinite(event);
@@ -284,6 +287,7 @@ LoadCaseTable expand_load_cases(const io::Node& n) {
           r.event = event;
           r.line = line;
           r.seed = k;
+          r.t_end = t_end;
           r.rng = seed_of("dlc " + id + " wind " + num(v) + " yaw " + num(yaw) + " seed " + std::to_string(k));
           YAML::Node w(YAML::NodeType::Map);
           if (id == "6.1" && wind_model == "steady") {
@@ -311,6 +315,7 @@ LoadCaseTable expand_load_cases(const io::Node& n) {
           if (std::isfinite(r.yaw)) w["direction_deg"] = yaw;
           r.over = {"wind=" + flow(w), "environment.waves.0.hs=" + num(hs), "environment.waves.0.tp=" + num(tp),
                     "simulation.seed=" + std::to_string(r.rng)};
+          if (std::isfinite(t_end)) r.over.push_back("simulation.t_end=" + num(t_end));
           if (id == "6.1") r.over.push_back("rotor.controller={type: parked, pitch_deg: 90}");
           if (id == "2.1") r.over.push_back("rotor.shutdown={time: " + num(event) + "}");
           if (id == "line_failure") r.over.push_back("mooring.lines." + std::to_string(line - 1) + ".break_time=" + num(event));
@@ -322,6 +327,7 @@ LoadCaseTable expand_load_cases(const io::Node& n) {
   if (any_yaw) t.columns.push_back("yaw_deg");
   if (any_event) t.columns.push_back("event_time_s");
   if (any_line) t.columns.push_back("broken_line");
+  if (any_t_end) t.columns.push_back("t_end_s");
   t.columns.push_back("rng_seed");
   auto cell = [](double v) { return std::isfinite(v) ? num(v) : std::string(); };
   for (const Row& r : rows) {
@@ -329,9 +335,11 @@ LoadCaseTable expand_load_cases(const io::Node& n) {
     if (any_yaw) c.push_back(cell(r.yaw));
     if (any_event) c.push_back(cell(r.event));
     if (any_line) c.push_back(r.line > 0 ? std::to_string(r.line) : "");
+    if (any_t_end) c.push_back(cell(r.t_end));
     c.push_back(std::to_string(r.rng));
     t.rows.push_back(c);
     t.overrides.push_back(r.over);
+    t.t_end_s.push_back(r.t_end);
   }
   return t;
 }

@@ -26,6 +26,7 @@ struct LoadCaseTable {
   std::vector<std::string> columns;                 ///< dlc, wind_mps, hs_m, tp_s, seed, probability, ...
   std::vector<std::vector<std::string>> rows;       ///< per design, the columns' values ("" = none)
   std::vector<std::vector<std::string>> overrides;  ///< per design, "key.path=YAML"
+  std::vector<double> t_end_s;                      ///< per design, its DLC's `t_end_s` (NaN: the stage's)
   std::vector<LoadCaseDlc> dlcs;                    ///< in the table's order
   double design_life_years = 20.0;
   double availability = 1.0;

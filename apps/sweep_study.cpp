@@ -1,6 +1,7 @@
 #include "apps/sweep_study.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <fstream>
@@ -264,6 +265,11 @@ std::vector<std::string> design_overrides(const StudyDefinition& s, std::size_t 
   if (s.has_load_cases && i < s.load_cases.overrides.size())
     o.insert(o.end(), s.load_cases.overrides[i].begin(), s.load_cases.overrides[i].end());
   return o;
+}
+
+double design_t_end(const StudyDefinition& s, std::size_t i) {
+  if (s.has_load_cases && i < s.load_cases.t_end_s.size() && std::isfinite(s.load_cases.t_end_s[i])) return s.load_cases.t_end_s[i];
+  return s.td_t_end_s > 0.0 ? s.td_t_end_s : NAN;
 }
 
 }  // namespace fowt::apps

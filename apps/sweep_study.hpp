@@ -78,4 +78,8 @@ StudyDefinition read_study(const std::string& path);
 /// The `--set` overrides of design i.
 std::vector<std::string> design_overrides(const StudyDefinition& s, std::size_t i);
 
+/// Design i's time-domain run length: its DLC's `t_end_s`, else the stage's `t_end`, else NaN
+/// (the case's own, or a parameter's `simulation.t_end`).
+double design_t_end(const StudyDefinition& s, std::size_t i);
+
 }  // namespace fowt::apps

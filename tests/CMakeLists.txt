@@ -106,3 +106,8 @@ if(Python3_EXECUTABLE)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/post/fatigue_reference.py $<TARGET_FILE:fowtsim>
                    ${CMAKE_CURRENT_BINARY_DIR}/fatigue_reference)
 endif()
+# apps: the sweep's MPI work queue under mpirun (tests/apps/sweep_cluster_test.cpp), when fowtsim
+# is built with MPI (FOWT_MPI, apps/CMakeLists.txt).
+if(TARGET tests_apps AND FOWT_HAVE_MPI)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/apps/sweep_cluster_test.cpp PROPERTIES COMPILE_DEFINITIONS FOWT_TEST_MPI=1)
+endif()

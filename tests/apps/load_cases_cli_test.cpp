@@ -346,3 +346,32 @@ TEST(LoadCasesCli, SmallOc4StudyLifetimeDelExtremesAndResumeAfterAKill) {
   EXPECT_EQ(slurp(log_c).find(" 0 reused"), std::string::npos) << slurp(log_c);
   for (const auto& f : kReport) EXPECT_EQ(slurp(a / f), slurp(c / f)) << f;
 }
+
+// One run length per DLC (`t_end_s` of a DLC entry, docs/load_cases.md): DLC 6.1 parked for 5 s
+// beside DLC 1.2's 7 s of the stage; each record's fatigue window is its own t_end - start
+// (`fatigue_duration_s`: 5 s and 3 s after the stage's start of 2 s, the output every dt 0.025 s).
+TEST(LoadCasesCli, EachDlcRunsForItsOwnTEnd) {
+  const fs::path d = fresh_temp_dir("fowt_dlc_tend_");
+  const std::string study = write_study(d, std::string("load_cases:\n"
+                                                       "  turbine_class: I\n"
+                                                       "  turbulence_class: B\n"
+                                                       "  hub_height_m: 90\n"
+                                                       "  wind: {shear_exponent: 0.14, grid: {ny: 5, nz: 5, dt_s: 0.5, duration_s: 40}}\n") +
+                                               kMetocean +
+                                               "  dlcs:\n"
+                                               "    - {dlc: \"1.2\", wind_mps: [8], seeds: 1, probability: [0.5]}\n"
+                                               "    - {dlc: \"6.1\", seeds: 1, t_end_s: 5}\n"
+                                               "fatigue: {m: [4], channels: [TwrBsMyt]}\n"
+                                               "stages:\n"
+                                               "  time_domain: {t_end: 7, start: 2, channels: [TwrBsMyt]}\n");
+  const fs::path list = d / "list.csv";
+  ASSERT_EQ(run("sweep " + study + " --list", list.string()), 0);
+  EXPECT_NE(slurp(list).find("simulation.t_end=5"), std::string::npos) << slurp(list);
+  ASSERT_EQ(run("sweep " + study + " -o " + (d / "out").string() + " --threads 2"), 0);
+  const auto sum = read_csv_table(d / "out" / "summary.csv");
+  ASSERT_EQ(sum.rows.size(), 2u);
+  EXPECT_EQ(sum.at(0, "t_end_s"), "");
+  EXPECT_EQ(sum.at(1, "t_end_s"), "5");
+  EXPECT_NEAR(sum.num(0, "fatigue_duration_s"), 7.0 - 2.0, 1e-9);
+  EXPECT_NEAR(sum.num(1, "fatigue_duration_s"), 5.0 - 2.0, 1e-9);
+}

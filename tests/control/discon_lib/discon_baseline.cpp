@@ -6,8 +6,11 @@
 // as in a Fortran DISCON with SAVE variables.
 //
 // Test hooks: accINFILE "FAIL_INIT" makes the first call fail (aviFAIL = -1); "FAIL_AT_10S" makes
-// the first call at t >= 10 s fail; discon_test_calls(status) counts the calls per status.
+// the first call at t >= 10 s fail; "CRASH_AT_1S" makes the first call at t >= 1 s end the process
+// with SIGSEGV, as a faulty controller does (the sweep's --isolate test); discon_test_calls(status)
+// counts the calls per status.
 #include <algorithm>
+#include <csignal>
 #include <cmath>
 #include <cstring>
 
@@ -84,6 +87,7 @@ extern "C" void DISCON(float* avrSWAP, int* aviFAIL, const char* accINFILE, cons
   const std::size_t n = infile_end ? static_cast<std::size_t>(infile_end - accINFILE) : static_cast<std::size_t>(infile_len);
   const bool fail_init = n == 9 && std::strncmp(accINFILE, "FAIL_INIT", 9) == 0;
   const bool fail_at_10 = n == 11 && std::strncmp(accINFILE, "FAIL_AT_10S", 11) == 0;
+  const bool crash_at_1 = n == 11 && std::strncmp(accINFILE, "CRASH_AT_1S", 11) == 0;
 
   if (iStatus == -1) {
     ++calls_final;
@@ -105,6 +109,7 @@ extern "C" void DISCON(float* avrSWAP, int* aviFAIL, const char* accINFILE, cons
     LastTime = Time;
   } else {
     ++calls_run;
+    if (crash_at_1 && Time >= 1.0) std::raise(SIGSEGV);
     if (fail_at_10 && Time >= 10.0) {
       *aviFAIL = -1;
       set_message(avcMSG, msg_capacity, "discon_baseline_test: asked to fail at 10 s");
