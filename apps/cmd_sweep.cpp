@@ -758,6 +758,10 @@ int run_sweep(const SweepArgs& a) {
                      (!mpi_built() ? "this fowtsim was built without MPI (install an MPI, e.g. libopenmpi-dev, and rebuild: FOWT_MPI)"
                                    : array || a.merge ? "not with --task/--tasks, a Slurm array or --merge"
                                                       : "start it with mpirun -n N (N >= 2)"));
+  if (array && !a.merge && launcher_size() > 1)
+    throw InputError("sweep: a job-array task (--task/--tasks or SLURM_ARRAY_TASK_ID) started as " + std::to_string(launcher_size()) +
+                     " MPI ranks would run its share once per rank: start one process per array task (threads: --threads), "
+                     "or the MPI queue without an array");
   const int used_threads = use_threads(a.threads, st);
   if (dynamic) return run_sweep_mpi(a, st, out, c, hdf5, used_threads);
   io::require_output_dir(out.string(), "sweep");
@@ -777,9 +781,9 @@ int run_sweep(const SweepArgs& a) {
                                 : (share.kind == SweepShare::Kind::task ? "task-" : "rank-") + std::to_string(share.index) + "-of-" +
                                       std::to_string(share.count);
   const SweepLock lock(out, lock_name);
-  std::printf("fowtsim sweep: %s: %zu designs (%s%s), %s%s%zu of them, %d thread(s)%s\n", a.study_path.c_str(), nd,
+  std::printf("fowtsim sweep: %s: %zu designs (%s%s), %s: %zu of them, %d thread(s)%s\n", a.study_path.c_str(), nd,
               st.linear ? "linear" : "", st.time_domain ? (st.linear ? " + time domain" : "time domain") : "", share.label().c_str(),
-              share.kind == SweepShare::Kind::all ? "" : ": ", share.designs.size(), used_threads,
+              share.designs.size(), used_threads,
               c.isolate ? ", each stage in a child process" : "");
   std::fflush(stdout);
   const auto t0 = std::chrono::steady_clock::now();
@@ -801,7 +805,7 @@ int run_sweep(const SweepArgs& a) {
   }
   if (stop) std::rethrow_exception(stop);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::string who = share.kind == SweepShare::Kind::all ? "this process" : share.label();
+  const std::string who = share.kind == SweepShare::Kind::task ? share.label() : "rank " + std::to_string(share.index);
   std::printf("%s: %d stage(s) computed, %d reused, in %.2f s wall\n", who.c_str(), computed, reused, wall);
   SweepSummary summary;
   std::vector<std::string> missing;

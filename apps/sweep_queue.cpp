@@ -189,9 +189,8 @@ QueueTotals rank0(const MpiSession& mpi, const std::vector<std::size_t>& order, 
       }
     });
   // The other ranks: each asks (with its last result) and gets the next design, until none is left.
-  // A worker with several threads asks once per thread: it stops when all of them got a -1.
+  // A worker with several threads asks once per thread and, when all of them got a -1, says -3.
   int stopped = 0;
-  std::vector<int> asking(static_cast<std::size_t>(mpi.size()), 0);
   while (stopped < mpi.size() - 1) {
     int src = 0;
     const std::string m = receive(MPI_ANY_SOURCE, kTagResult, &src);
@@ -204,9 +203,7 @@ QueueTotals rank0(const MpiSession& mpi, const std::vector<std::size_t>& order, 
         o.error = e.what();
       }
       add(src, o);
-    } else if (done == -2) {  // a worker's thread is done; the worker says -3 when all are
-      continue;
-    } else if (done == -3) {
+    } else if (done == -3) {  // a worker whose threads have all been told to stop
       ++stopped;
       continue;
     }

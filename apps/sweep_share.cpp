@@ -45,8 +45,7 @@ double override_value(const std::vector<std::string>& overrides, const std::stri
 
 std::string SweepShare::label() const {
   if (kind == Kind::task) return "task " + std::to_string(index) + " of " + std::to_string(count);
-  if (kind == Kind::rank) return "rank " + std::to_string(index) + " of " + std::to_string(count);
-  return "";
+  return "rank " + std::to_string(index) + " of " + std::to_string(count);  // one process: "rank 0 of 1", as before
 }
 
 int launcher_size() {

@@ -16,7 +16,7 @@ struct SweepShare {
   enum class Kind { all, task, rank } kind = Kind::all;
   int index = 0, count = 1;          ///< task or rank K of N (0-based)
   std::vector<std::size_t> designs;  ///< this process's, in design order
-  /// "", "task 2 of 3 (Slurm array)", "rank 1 of 2": for the log and the lock file.
+  /// "task 2 of 3", "rank 1 of 2", "rank 0 of 1" (all of them): for the log.
   std::string label() const;
 };
 
