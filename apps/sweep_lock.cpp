@@ -29,6 +29,17 @@ std::string host_name() {
   return h;
 }
 
+/// Whether process `pid` of this host is gone: no such process, or a zombie (killed, its exit
+/// status not yet collected by its parent: it writes nothing any more).
+bool process_gone(long pid) {
+  if (::kill(static_cast<pid_t>(pid), 0) != 0) return errno == ESRCH;
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(f, line)) return false;
+  const std::size_t p = line.rfind(')');  // "PID (COMM) STATE ...": COMM may hold spaces and ')'
+  return p != std::string::npos && p + 2 < line.size() && line[p + 2] == 'Z';
+}
+
 /// "task-K-of-N" -> N ("" and unparsable: 0).
 long split_count(const std::string& share) {
   const std::size_t p = share.rfind("-of-");
@@ -66,7 +77,7 @@ std::string live_conflict(const fs::path& dir, const std::string& share, const f
     const std::string other = name.size() > kPrefix.size() + 1 ? name.substr(kPrefix.size() + 1) : "";
     if (!conflicts(share, other)) continue;
     const Holder h = read_holder(e.path());
-    if (h.read && h.host == host_name() && ::kill(static_cast<pid_t>(h.pid), 0) != 0 && errno == ESRCH) {
+    if (h.read && h.host == host_name() && process_gone(h.pid)) {
       std::printf("sweep: taking over the stale lock %s (PID %ld on %s is gone)\n", e.path().string().c_str(), h.pid,
                   h.host.c_str());
       std::fflush(stdout);
@@ -116,7 +127,7 @@ SweepLock::SweepLock(const fs::path& dir, const std::string& share) {
     if (rc == 0) break;
     if (err != EEXIST) throw OutputError("cannot write " + path_.string() + ": " + std::strerror(err));
     const Holder h = read_holder(path_);
-    if (attempt == 0 && h.read && h.host == host_name() && ::kill(static_cast<pid_t>(h.pid), 0) != 0 && errno == ESRCH) {
+    if (attempt == 0 && h.read && h.host == host_name() && process_gone(h.pid)) {
       std::printf("sweep: taking over the stale lock %s (PID %ld on %s is gone)\n", path_.string().c_str(), h.pid, h.host.c_str());
       std::fflush(stdout);
       fs::remove(path_, ec);

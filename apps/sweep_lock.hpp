@@ -4,7 +4,7 @@
 /// one share of a static split, OUTPUT/sweep.lock.task-K-of-N / sweep.lock.rank-K-of-N, each file
 /// holding its PID and host. Locks conflict when one is the whole study's, when they are the same
 /// share, or when they split the study differently (another N). A conflicting lock of a process
-/// that is gone (its PID dead on this host) is stale: it is taken over and a line says so; one of
+/// that is gone (its PID dead, or a zombie, on this host) is stale: it is taken over and a line says so; one of
 /// another host is refused with its path, to be removed by hand when that process is known gone.
 #include <filesystem>
 #include <string>
