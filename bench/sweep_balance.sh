@@ -23,16 +23,26 @@ designs: table
 table: [[1200], [60], [600], [60], [1200], [120], [300], [60], [600], [60]]
 stages: {time_domain: {start: 30, channels: [PtfmPitch, TwrBsMyt, FAIRTEN2]}}
 YAML
-MPIRUN="mpirun --oversubscribe --allow-run-as-root -np 2"
-wall() { local t0 t1; t0=$(date +%s.%N); "$@" > "$T/log" 2>&1; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
+# --bind-to none: the ranks may move between the cores as the one process does (mpirun binds rank k to
+# core k by default, which on a machine shared with other work ties each rank to one busy core).
+MPIRUN="mpirun --oversubscribe --allow-run-as-root --bind-to none -np 2"
+# wall time of a command; its CPU time (user + sys of it and its children) in $T/cpu
+wall() {
+  local t0 t1
+  t0=$(date +%s.%N)
+  /usr/bin/time -f "%U %S" -o "$T/cpu" "$@" > "$T/log" 2>&1
+  t1=$(date +%s.%N)
+  echo "$t1 - $t0" | bc
+}
+cpu() { awk '{printf "%.1f s CPU", $1 + $2}' "$T/cpu"; }
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 t1=$(wall "$F" sweep "$T/balance.yaml" -o "$T/one" --threads 1)
-echo "1 process, 1 thread:    ${t1} s"
+echo "1 process, 1 thread:    ${t1} s ($(cpu))"
 ts=$(wall $MPIRUN "$F" sweep "$T/balance.yaml" -o "$T/static" --threads 1 --schedule static)
-echo "2 ranks, static split:  ${ts} s  efficiency $(echo "scale=1; 100 * $t1 / (2 * $ts)" | bc) %"
-grep -h "rank [01] of 2:" "$T/log" || true
+echo "2 ranks, static split:  ${ts} s ($(cpu))  efficiency T1/(2 T2) $(echo "scale=1; 100 * $t1 / (2 * $ts)" | bc) %"
+grep -h "^rank [01]: " "$T/log" || true   # each rank's own wall time (its busy time)
 td=$(wall $MPIRUN "$F" sweep "$T/balance.yaml" -o "$T/dynamic" --threads 1 --schedule dynamic)
-echo "2 ranks, work queue:    ${td} s  efficiency $(echo "scale=1; 100 * $t1 / (2 * $td)" | bc) %"
+echo "2 ranks, work queue:    ${td} s ($(cpu))  efficiency T1/(2 T2) $(echo "scale=1; 100 * $t1 / (2 * $td)" | bc) %"
 grep -h "all ranks:" "$T/log" || true
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 cmp "$T/one/summary.csv" "$T/static/summary.csv" && cmp "$T/one/summary.csv" "$T/dynamic/summary.csv" && echo "summaries identical"
