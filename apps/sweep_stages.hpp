@@ -11,8 +11,10 @@ namespace fowt::apps {
 /// Natural periods, damping, RAO peaks, significant responses, the equilibrium (analysis/linear_screening.hpp).
 StageResult linear_stage(const coupling::SystemDefinition& sys);
 
-/// The case run for the study's `stages.time_domain` (one thread), its channels' metrics; the
-/// run's .out written to `keep_out` when not empty.
-StageResult time_domain_stage(coupling::SystemDefinition sys, const StudyDefinition& st, const std::string& keep_out);
+/// Design `design`'s case run for the study's `stages.time_domain` (one thread; t_end its DLC's,
+/// else the stage's: design_t_end), its channels' metrics; the run's .out written to `keep_out`
+/// when not empty.
+StageResult time_domain_stage(coupling::SystemDefinition sys, const StudyDefinition& st, std::size_t design,
+                              const std::string& keep_out);
 
 }  // namespace fowt::apps

@@ -259,6 +259,20 @@ def test_sweep_bad_input(tmp_path):
         fowtsim.sweep(tmp_path / "missing.yaml")
 
 
+def test_sweep_takes_the_folders_lock(tmp_path):
+    # the lock of `fowtsim sweep` (apps/sweep_lock.hpp, docs/sweep.md "Locks"): a live process's
+    # OUTPUT/sweep.lock (this one's PID, this host) refuses a second sweep on the folder, naming it
+    import os
+    import socket
+    out = tmp_path / "o"
+    out.mkdir()
+    (out / "sweep.lock").write_text(f"pid {os.getpid()}\nhost {socket.gethostname()}\nshare all\n")
+    with pytest.raises(fowtsim.InputError, match=r"being written by another sweep: lock .*sweep\.lock \(PID " + str(os.getpid())):
+        fowtsim.sweep(write_study(tmp_path / "s.yaml"), threads=1, output=out)
+    (out / "sweep.lock").unlink()
+    r = fowtsim.sweep(write_study(tmp_path / "s.yaml"), threads=1, output=out)
+    assert r.complete and not (out / "sweep.lock").exists()  # removed at the end
+
 def test_table_to_pandas():
     t = fowtsim.Table({"a": np.arange(3.0), "b": np.array(["x", "y", "z"])})
     assert t.rows(b="y")["a"].tolist() == [1.0]
