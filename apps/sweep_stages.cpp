@@ -97,9 +97,10 @@ StageResult linear_stage(const coupling::SystemDefinition& sys) {
   return r;
 }
 
-StageResult time_domain_stage(coupling::SystemDefinition sys, const StudyDefinition& st, const std::string& keep_out) {
+StageResult time_domain_stage(coupling::SystemDefinition sys, const StudyDefinition& st, std::size_t design,
+                              const std::string& keep_out) {
   StageResult r;
-  if (st.td_t_end_s > 0.0) sys.sim.t_end_s = st.td_t_end_s;
+  if (const double t_end = design_t_end(st, design); std::isfinite(t_end)) sys.sim.t_end_s = t_end;  // the DLC's, else the stage's
   // In one regular wave each channel's first harmonic is fitted too (the regular-wave RAO of the
   // ITTC seakeeping procedure): Wave1Elev is added as the phase reference.
   const bool regular = sys.waves.size() == 1 && sys.waves[0].kind == hydro::WaveKind::regular;
