@@ -6,6 +6,8 @@
 // comparison is the other run, byte for byte: nothing is compared with a stored output.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -36,6 +38,7 @@ std::string summary_without_clocks(const fs::path& p) {
 int run(const std::string& args, const std::string& env = "") { return WEXITSTATUS(fowt::test::run_cli(args, env)); }
 
 TEST(Determinism, RepeatedRunsOfOneCaseAndSeedAreByteIdentical) {
+  if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "long runs: Release build only (the sanitizer build runs the shorter sweep-order tests)";
   // The coupled OC4 + 5 MW in a JONSWAP sea (seeded random phases), baseline controller.
   const std::string kase = std::string(FOWT_SOURCE_DIR) + "/cases/oc4_5mw/rated_jonswap.yaml --set simulation.t_end=8 -q";
   std::string first, first_sum;
@@ -57,6 +60,7 @@ TEST(Determinism, RepeatedRunsOfOneCaseAndSeedAreByteIdentical) {
 }
 
 TEST(Determinism, OneOrManyThreadsGiveTheSameBytesWholeOrStreamedTable) {
+  if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "long runs: Release build only (the sanitizer build runs the shorter sweep-order tests)";
   // The irregular-sea platform case: its kinematics table made by 1 or 2 threads, held whole and
   // (wave_table_mb: 1) streamed in blocks; threads asked by --threads or by OMP_NUM_THREADS.
   const std::string base = std::string(FOWT_SOURCE_DIR) + "/cases/oc4/irregular_jonswap.yaml --set simulation.t_end=30 -q";

@@ -3,6 +3,8 @@
 // refused decks exit 2 naming file, line and key; the run summary says what was approximated.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <string>
 
@@ -69,6 +71,7 @@ TEST(ImportCli, RefusedWithoutTheFlagsExit2) {
 }
 
 TEST(ImportCli, CheckPrintOfADeckRunsAsTheDeck) {
+  if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "long runs: Release build only (the sanitizer build runs the shorter CheckPrint tests)";
   // `check DECK.fst --print -o DIR` writes the imported case resolved; run from DIR it gives the
   // deck's own rows (the same model, its data files found from DIR).
   const fs::path d = fresh_temp_dir("fowt_import_pr");

@@ -6,6 +6,8 @@
 // truncated file, and a case that cannot be checkpointed (ARKODE, binary output) are refused with
 // exit 2 and a message naming the file and why.
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -95,6 +97,7 @@ pid_t start_run(const std::vector<std::string>& args_in, const fs::path& err) {
 }
 
 TEST(RestartCli, KilledWithSigkillAndRestartedEqualsTheUninterruptedRun) {
+  if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "long runs: Release build only (the sanitizer build runs the shorter stop-and-restart tests)";
   const fs::path a = fresh_temp_dir("fowt_restart_ka_"), k = fresh_temp_dir("fowt_restart_kk_");
   fs::create_directories(k);
   ASSERT_EQ(run("run " + kCase + " --set simulation.t_end=40 -q -o " + a.string(), fs::temp_directory_path()).status, 0);

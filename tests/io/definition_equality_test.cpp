@@ -3,6 +3,8 @@
 // one value changed anywhere makes them differ.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <concepts>
 #include <filesystem>
 #include <string>
@@ -21,6 +23,7 @@ std::string at(const std::string& rel) { return (fs::path(FOWT_SOURCE_DIR) / rel
 }  // namespace
 
 TEST(DefinitionEquality, TwoReadingsOfEveryKindOfCaseAreEqual) {
+  if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "long runs: Release build only (the sanitizer build runs the shorter one-value-changed tests)";
   for (const char* c : {"cases/oc4/free_decay_heave.yaml", "cases/oc4/irregular_jonswap_full_qtf.yaml",
                         "cases/oc4/elevation_record_wavesWN.yaml", "cases/oc4/free_decay_surge_lumped.yaml",
                         "cases/oc4/flood_offset_column.yaml", "cases/oc4_5mw/rated_jonswap.yaml",
