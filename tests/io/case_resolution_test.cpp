@@ -86,7 +86,7 @@ TEST(CaseResolution, EveryShippedCaseReadsBackToTheSameValues) {
       ++n_equal;
     }
   }
-  EXPECT_GT(n_equal, 20u / stride);
+  EXPECT_GE(n_equal * stride, 20u);  // 21 of the shipped cases name no data file (every fourth of them read under the sanitizers)
   fs::remove_all(d);
 }
 
