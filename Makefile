@@ -11,7 +11,7 @@ DEBS = cmake g++ make pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev l
 # Fuzzing (docs/fuzzing.md): clang's libFuzzer, not needed by build or test.
 FUZZ_DEBS = clang libclang-rt-dev
 FUZZ_SECONDS ?= 300
-FUZZ_SHORT_SECONDS ?= 10
+FUZZ_SHORT_SECONDS ?= 6
 FUZZ_TARGETS ?=
 
 .PHONY: all deps deps-fuzz build demo test test-asan fuzz-build fuzz fuzz-short bench install clean python

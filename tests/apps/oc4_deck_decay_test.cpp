@@ -18,6 +18,8 @@
 // its own lines (cases/oc4/oc4_mooring.yaml, transcribed from that MAP++ file), from the static
 // equilibrium. Measured: periods equal to 0.01 %, damping ratios to 0.3 %.
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 #include <sys/wait.h>
 
 #include <cmath>
@@ -93,6 +95,9 @@ struct Dof {
 class Oc4DeckDecay : public ::testing::TestWithParam<Dof> {};
 
 TEST_P(Oc4DeckDecay, DeckMatchesTheHandWrittenCase) {
+  // The sanitizer build runs the heave decay of the deck (its readers and build); the other DOFs
+  // are the same code over longer runs (CI's 40 minutes).
+  if (std::getenv("FOWT_SANITIZED") && std::string(GetParam().dof) != "heave") GTEST_SKIP() << "long runs: Release build only";
   const Dof& p = GetParam();
   fowt::io::DeckImportOptions o;
   o.hydro_strip = true;

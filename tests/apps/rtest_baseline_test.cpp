@@ -12,6 +12,8 @@
 // loads; README) is why the bands on rotor and pitch channels are wider than the wave-driven ones.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <cmath>
 #include <sys/wait.h>
 
@@ -130,6 +132,7 @@ TEST(CompareCli, BadInputIsExitTwo) {
 // start-up drift from 0 to 30 m), mean 16.05 vs 16.56 m (-3.1 %); PtfmPitch r 0.841, mean 4.31 vs
 // 4.17 deg (+3.4 %); PtfmHeave r 0.883; TwrBsMyt r 0.895, mean +3.9 %.
 TEST(RTestBaseline, Oc3SparInItsWavesWithAGeneratedWind) {
+  if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "long run: Release build only (the OC4 r-test runs cover the deck path)";
   const fs::path dir = fs::path(FOWT_REFERENCE_DIR) / "openfast_r_test" / "5MW_OC3Spar_DLL_WTurb_WavesIrr";
   const fs::path out = fowt::test::fresh_temp_dir("fowt_rtest_oc3");
   fs::create_directories(out);
