@@ -15,12 +15,6 @@ using fowt::test::slurp;
 
 namespace {
 
-std::string rows(const fs::path& out) {
-  const std::string s = slurp(out);
-  const std::size_t p = s.find("\nTime");
-  return p == std::string::npos ? s : s.substr(p);
-}
-
 /// Runs CASE and its resolved form for `t_end` s; the rows of both.
 void expect_same_run(const std::string& rel, const std::string& t_end) {
   SCOPED_TRACE(rel);
@@ -36,9 +30,9 @@ void expect_same_run(const std::string& rel, const std::string& t_end) {
   ASSERT_EQ(WEXITSTATUS(run_cli("run " + y.string() + " -o " + (d / "b").string() + set, "", (d / "log").string())), 0)
       << slurp(d / "log");
   ASSERT_EQ(WEXITSTATUS(run_cli("run " + c.string() + " -o " + (d / "a").string() + set)), 0);
-  const std::string ra = rows(d / "a" / (stem + ".out"));
+  const std::string ra = fowt::test::out_rows(d / "a" / (stem + ".out"));
   EXPECT_GT(ra.size(), 500u);
-  EXPECT_EQ(rows(d / "b" / (stem + ".resolved.out")), ra);
+  EXPECT_EQ(fowt::test::out_rows(d / "b" / (stem + ".resolved.out")), ra);
   fs::remove_all(d);
 }
 

@@ -20,13 +20,6 @@ namespace {
 const fs::path kFst = fs::path(FOWT_REFERENCE_DIR) / "openfast_r_test" / "5MW_OC4Semi_WSt_WavesWN" / "5MW_OC4Semi_WSt_WavesWN.fst";
 const std::string kAllow = "--allow rigid_blades,rigid_drivetrain,fixed_yaw,quasi_steady_airfoils,excitation_state_space,first_order_waves";
 
-/// The .out's rows (after its header: the lines from the channel names on).
-std::string rows(const fs::path& out) {
-  const std::string s = slurp(out);
-  const std::size_t p = s.find("\nTime");
-  return p == std::string::npos ? s : s.substr(p);
-}
-
 }  // namespace
 
 TEST(ImportCli, ImportThenRunEqualsRunOfTheDeck) {
@@ -39,7 +32,7 @@ TEST(ImportCli, ImportThenRunEqualsRunOfTheDeck) {
   EXPECT_NE(y.find("# 5MW_OC4Semi_WSt_WavesWN.fst:6 TMax"), std::string::npos);
   ASSERT_EQ(WEXITSTATUS(run_cli("run " + (d / "case.yaml").string() + " -o " + (d / "a").string() + set)), 0);
   ASSERT_EQ(WEXITSTATUS(run_cli("run " + kFst.string() + " -o " + (d / "b").string() + set + " " + kAllow)), 0);
-  const std::string ra = rows(d / "a" / "case.out"), rb = rows(d / "b" / "5MW_OC4Semi_WSt_WavesWN.out");
+  const std::string ra = fowt::test::out_rows(d / "a" / "case.out"), rb = fowt::test::out_rows(d / "b" / "5MW_OC4Semi_WSt_WavesWN.out");
   EXPECT_GT(ra.size(), 1000u);
   EXPECT_EQ(ra, rb);
   const std::string sum = slurp(d / "b" / "5MW_OC4Semi_WSt_WavesWN.sum.txt");
@@ -85,8 +78,8 @@ TEST(ImportCli, CheckPrintOfADeckRunsAsTheDeck) {
   ASSERT_EQ(WEXITSTATUS(run_cli("run " + y.string() + " -o " + (d / "a").string() + set, "", (d / "log").string())), 0)
       << slurp(d / "log");
   ASSERT_EQ(WEXITSTATUS(run_cli("run " + kFst.string() + " -o " + (d / "b").string() + set + " " + kAllow)), 0);
-  const std::string ra = rows(d / "a" / "5MW_OC4Semi_WSt_WavesWN.resolved.out");
+  const std::string ra = fowt::test::out_rows(d / "a" / "5MW_OC4Semi_WSt_WavesWN.resolved.out");
   EXPECT_GT(ra.size(), 1000u);
-  EXPECT_EQ(ra, rows(d / "b" / "5MW_OC4Semi_WSt_WavesWN.out"));
+  EXPECT_EQ(ra, fowt::test::out_rows(d / "b" / "5MW_OC4Semi_WSt_WavesWN.out"));
   fs::remove_all(d);
 }

@@ -35,6 +35,14 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
+/// The rows of a text .out: everything from its channel-name line ("Time ...") on (the title above
+/// it names the case and the version).
+inline std::string out_rows(const std::filesystem::path& out) {
+  const std::string s = slurp(out);
+  const std::size_t p = s.find("\nTime");
+  return p == std::string::npos ? s : s.substr(p);
+}
+
 /// An empty folder in the temporary directory, unique to this process.
 inline std::filesystem::path fresh_temp_dir(const std::string& name) {
   const std::filesystem::path d = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()));
