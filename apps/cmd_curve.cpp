@@ -67,7 +67,7 @@ int run_curve(const CurveArgs& a) {
   const double rpm = a.rpm;
   for (double w : winds)
     if (!(w > 0.0)) throw InputError("curve: --wind: speeds must be > 0 m/s");
-  const io::LoadedCase lc = io::load_case(case_path, a.overrides);
+  const io::LoadedCase lc = io::read_case(case_path, a.overrides);  // validated by the curve's one build
   io::require_output_dir(out_dir, "curve");
   const std::string stem = (fs::path(out_dir) / fs::path(case_path).stem()).string();
   if (a.map) {
@@ -76,7 +76,7 @@ int run_curve(const CurveArgs& a) {
       if (!(l > 0.0)) throw InputError("curve: --tsr: tip-speed ratios must be > 0");
     std::vector<double> pr;
     for (double p : pitch) pr.push_back(p * kDegToRad);
-    const auto m = analysis::aero_map(lc.system, rpm * kRpmToRads, tsr, pr);
+    const auto m = io::with_located_errors(lc, [&] { return analysis::aero_map(lc.system, rpm * kRpmToRads, tsr, pr); });
     const std::string path = stem + "_aeromap.csv";
     std::ofstream f = io::open_output(path, "curve");
     f << "# fowtsim curve --map: rotor at " << rpm << " rpm, uniform wind, Cp and Ct on pi R_tip^2 (R_tip along the span)\n";
@@ -96,7 +96,7 @@ int run_curve(const CurveArgs& a) {
                 m.size(), best, bt, bp, stem.c_str());
     return 0;
   }
-  const auto c = analysis::power_curve(lc.system, winds);
+  const auto c = io::with_located_errors(lc, [&] { return analysis::power_curve(lc.system, winds); });
   const std::string path = stem + "_curve.csv";
   std::ofstream f = io::open_output(path, "curve");
   f << "# fowtsim curve: steady state of the rotor and its baseline controller, rotor at rest on its tower\n";

@@ -38,9 +38,9 @@ std::ofstream open_csv(const fs::path& p, const MooringArgs& a, const io::Loaded
 }
 
 int run_mooring(const MooringArgs& a) {
-  const io::LoadedCase c = io::load_case(a.case_path);
+  const io::LoadedCase c = io::read_case(a.case_path);  // validated by the mooring's one build
   if (!fowt::mooring::has_mooring(c.system.mooring)) throw InputError("mooring: " + a.case_path + " has no mooring (model: none)");
-  std::unique_ptr<mooring::MooringModel> m = fowt::coupling::build_mooring(c.system);
+  std::unique_ptr<mooring::MooringModel> m = io::with_located_errors(c, [&] { return fowt::coupling::build_mooring(c.system); });
   io::require_output_dir(a.out_dir, "mooring");
   const std::string stem = fs::path(a.case_path).stem().string();
   const std::size_t nl = m->n_lines();

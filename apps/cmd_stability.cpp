@@ -44,9 +44,9 @@ struct StabilityArgs {
 int run_stability(const StabilityArgs& a) {
   const std::string& case_path = a.case_path;
   const std::string& out_dir = a.out_dir;
-  const io::LoadedCase lc = io::load_case(case_path, a.overrides);
+  const io::LoadedCase lc = io::read_case(case_path, a.overrides);  // validated by the report's one build
   const coupling::SystemDefinition& sys = lc.system;
-  const analysis::StabilityReport report = analysis::stability_report(sys, case_path);
+  const analysis::StabilityReport report = io::with_located_errors(lc, [&] { return analysis::stability_report(sys, case_path); });
   const coupling::StabilityOptions& o = sys.stability;
   io::require_output_dir(out_dir, "stability");
   const std::string stem = (fs::path(out_dir) / fs::path(case_path).stem()).string();

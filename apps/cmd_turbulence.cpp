@@ -93,7 +93,7 @@ int run_turbulence(const TurbulenceArgs& a) {
   } else {
     std::vector<std::string> ovr = a.overrides;
     if (!a.seed.empty()) ovr.push_back("wind.seed=" + a.seed);
-    io::LoadedCase c = io::load_case(a.input, ovr);
+    io::LoadedCase c = io::read_case(a.input, ovr);  // the wind is made while reading; nothing to build
     const auto* ff = std::get_if<aero::FullFieldWindDefinition>(&c.system.wind);
     if (!ff || ff->file.rfind("(generated", 0) != 0)
       throw InputError("turbulence: " + a.input + ": its wind is not `type: turbulent` (docs/wind.md); nothing to generate");

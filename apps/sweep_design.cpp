@@ -96,22 +96,31 @@ std::string design_id(std::size_t i) {
 
 namespace {
 
-/// A design's case, or why it could not be read (its stages then fail with that message).
+/// A design's case, or why it could not be read (its stages then fail with that message). It is
+/// read, not built: its models are built once, by the stage that computes (a reused design builds
+/// nothing), and that build's errors are located in the design's case (io::with_located_errors).
 struct DesignCase {
-  coupling::SystemDefinition sys;
+  io::LoadedCase lc;
   std::string hash;   ///< of the case content, or of the error
   std::string error;  ///< "" when read
   /// Its turbulent wind is not generated yet (the key needs none of it; a reused design never
-  /// pays for it): `system()` loads the case whole the first time a stage is computed.
+  /// pays for it): `system()` reads the case whole the first time a stage is computed.
   bool wind_pending = false;
   const StudyDefinition* st = nullptr;
   std::size_t index = 0;
   const coupling::SystemDefinition& system() {
     if (wind_pending) {
-      sys = io::load_case(st->base_case, design_overrides(*st, index)).system;
+      lc = io::read_case(st->base_case, design_overrides(*st, index));
       wind_pending = false;
     }
-    return sys;
+    return lc.system;
+  }
+  /// A stage on this design's system, its build's errors at the design's FILE:LINE.
+  template <class F>
+  StageResult stage(F&& f) {
+    if (!error.empty()) throw InputError(error);
+    const coupling::SystemDefinition& sys = system();
+    return io::with_located_errors(lc, [&] { return f(sys); });
   }
 };
 
@@ -120,13 +129,12 @@ DesignCase load_design(const StudyDefinition& st, std::size_t i) {
   d.st = &st;
   d.index = i;
   try {
-    io::UnbuiltCase u = io::load_case_unbuilt(st.base_case, design_overrides(st, i));
-    const io::LoadedCase& lc = u.loaded;
+    io::UnbuiltCase u = io::read_case_unbuilt(st.base_case, design_overrides(st, i));
+    d.lc = std::move(u.loaded);
     d.wind_pending = u.wind_pending;
     // The key of a design's results: its YAML (case and section files, with the study's values),
     // every data file it reads (an edited airfoil or tower file is a new design) and this build.
-    d.hash = io::fnv1a_hex(lc.content_hash + "|files " + io::hash_files(lc.input_files) + "|fowtsim " FOWT_VERSION);
-    d.sys = lc.system;
+    d.hash = io::fnv1a_hex(d.lc.content_hash + "|files " + io::hash_files(d.lc.input_files) + "|fowtsim " FOWT_VERSION);
   } catch (const Error& e) {
     d.error = e.what();
     d.hash = "invalid:" + io::fnv1a_hex(d.error);
@@ -159,8 +167,8 @@ StageResult design_linear(const SweepContext& c, const std::string& id, DesignCa
     const auto t1 = std::chrono::steady_clock::now();
     bool transient = false;
     try {
-      if (!d.error.empty()) throw InputError(d.error);
-      lin = c.isolated ? c.isolated(c.dir, d.index, "linear", transient) : linear_stage(d.system());
+      lin = c.isolated ? c.isolated(c.dir, d.index, "linear", transient)
+                       : d.stage([](const coupling::SystemDefinition& sys) { return linear_stage(sys); });
     } catch (const Error& e) {
       lin = StageResult{};
       lin.status = std::string("failed: ") + e.what();
@@ -205,10 +213,9 @@ void design_time_domain(const SweepContext& c, const std::string& id, DesignCase
       td.status = skip;
     } else {
       try {
-        if (!d.error.empty()) throw InputError(d.error);
+        const std::string keep = c.st.td_keep_outputs ? (c.dir / (id + ".out")).string() : std::string();
         td = c.isolated ? c.isolated(c.dir, d.index, "time_domain", transient)
-                        : time_domain_stage(d.system(), c.st, d.index,
-                                            c.st.td_keep_outputs ? (c.dir / (id + ".out")).string() : std::string());
+                        : d.stage([&](const coupling::SystemDefinition& sys) { return time_domain_stage(sys, c.st, d.index, keep); });
       } catch (const Error& e) {
         td = StageResult{};
         td.status = std::string("failed: ") + e.what();
@@ -250,9 +257,10 @@ StageResult compute_stage(const StudyDefinition& st, std::size_t i, const std::s
   DesignCase d = load_design(st, i);
   StageResult r;
   try {
-    if (!d.error.empty()) throw InputError(d.error);
     const std::string keep = st.td_keep_outputs ? (out_dir / "designs" / (design_id(i) + ".out")).string() : "";
-    r = stage == "linear" ? linear_stage(d.system()) : time_domain_stage(d.system(), st, d.index, keep);
+    r = d.stage([&](const coupling::SystemDefinition& sys) {
+      return stage == "linear" ? linear_stage(sys) : time_domain_stage(sys, st, d.index, keep);
+    });
   } catch (const Error& e) {
     r = StageResult{};
     r.status = std::string("failed: ") + e.what();

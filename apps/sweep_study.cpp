@@ -213,11 +213,12 @@ void read_output(const io::Node& top, const std::string& path, StudyDefinition& 
 /// Every parameter's keys and every DLC's first design load on the base case.
 void check_designs_load(const StudyDefinition& s, const std::string& path) {
   // Every design must give a valid case: checked here so that a typo in a key fails before any run.
-  // (A value that makes a design invalid, e.g. a negative diameter, is that design's failure instead.)
+  // (A value that makes a design invalid, e.g. a negative diameter, is that design's failure instead:
+  // the case is read, not built.)
   for (std::size_t j = 0; j < s.parameters.size() && !s.design_values.empty(); ++j)
     for (const auto& k : s.parameters[j].keys) {
       try {
-        io::load_case(s.base_case, {k + "=" + s.design_values.front()[j]});
+        io::read_case(s.base_case, {k + "=" + s.design_values.front()[j]});
       } catch (const InputError& e) {
         const std::string msg = e.what();
         if (msg.find("unknown key") != std::string::npos || msg.find("--set") != std::string::npos)

@@ -57,10 +57,9 @@ LoadedCase load_case(const std::string& path, const std::vector<std::string>& ov
   return c;
 }
 
-UnbuiltCase load_case_unbuilt(const std::string& path, const std::vector<std::string>& overrides) {
+UnbuiltCase read_case_unbuilt(const std::string& path, const std::vector<std::string>& overrides) {
   UnbuiltCase u;
   u.loaded = load_text(read_case_file(path), path, overrides, false, &u.wind_pending);
-  validate_models(u.loaded);
   return u;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// \file A case read for its key only (a sweep's reused designs): every key and file read and
-/// checked as by io::load_case, the same content_hash and input_files, but a `type: turbulent`
-/// wind not generated (seconds per field), so its system's wind is not usable for a run.
+/// checked as by io::read_case, the same content_hash and input_files, but a `type: turbulent`
+/// wind not generated (seconds per field), so its system's wind is not usable for a run. Nothing is
+/// built: the models' own checks are the first build's (a stage's), located by with_located_errors.
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ struct UnbuiltCase {
   bool wind_pending = false;  ///< its wind is `type: turbulent`, not generated: load_case it to run
 };
 
-/// load_case without generating a turbulent wind field.
-UnbuiltCase load_case_unbuilt(const std::string& path, const std::vector<std::string>& overrides = {});
+/// read_case without generating a turbulent wind field.
+UnbuiltCase read_case_unbuilt(const std::string& path, const std::vector<std::string>& overrides = {});
 
 }  // namespace fowt::io

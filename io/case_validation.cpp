@@ -18,12 +18,14 @@ namespace {
 /// Whether a builder's message is the hull's (its key paths are relative to `platform`).
 bool from_hull(const std::string& what) { return what.rfind("hull.", 0) == 0 || what.rfind("sea.", 0) == 0; }
 
-/// The key path a message starts with ("platform.hull.members[3]" of "platform.hull.members[3]: ..."),
-/// or "" when it starts with something else ("line1: ...", a sentence).
+/// The key path a message starts with ("platform.hull.members[3]" of "platform.hull.members[3]: ..."
+/// and of "platform.hull.members[3] (column): ..."), or "" when it starts with something else
+/// ("line1: ...", a sentence).
 std::string leading_key_path(const std::string& line) {
   const std::size_t colon = line.find(": ");
   if (colon == std::string::npos || colon == 0) return {};
-  const std::string head = line.substr(0, colon);
+  std::string head = line.substr(0, colon);
+  if (const std::size_t named = head.find(" ("); named != std::string::npos && head.back() == ')') head.resize(named);
   for (char ch : head)
     if (ch == ' ' || ch == '\'' || ch == '(' || ch == '/') return {};
   return head;
@@ -38,6 +40,11 @@ std::string located_error(const std::string& what, const LoadedCase& c) {
     if (from_hull(line)) line = "platform." + line;
     const std::string key = leading_key_path(line);
     std::string where = key.empty() ? std::string() : c.resolved.locate(key);
+    // A line that names the case already ("stability: CASE has no hull") is not prefixed again.
+    if (where.empty() && !(c.path.empty() || line.find(c.path) == std::string::npos)) {
+      out += (out.empty() ? "" : "\n") + line;
+      continue;
+    }
     if (where.empty()) where = c.path;
     out += (out.empty() ? "" : "\n") + where + ": " + line;
   }

@@ -414,3 +414,31 @@ TEST_F(BadInput, ModesAndLinearLocateTheirBuildsErrors) {
     if (at != std::string::npos) EXPECT_EQ(e.find("FAIRTEN9", at + where.size()), std::string::npos) << cmd << ": said twice:\n" << e;
   }
 }
+
+// `stability` and a sweep's designs are read without the validating build too, and built once by
+// the command (a design: by the stage that computes it; a reused one builds nothing) (issue #20). An
+// error only the hull's build finds (a heave plate smaller than its column) is at the member's line,
+// and a sweep's design that has it fails alone, the others computed.
+TEST_F(BadInput, StabilityAndSweepDesignsLocateTheirBuildsErrors) {
+  TempDir dir("StabilityAndSweepDesignsLocateTheirBuildsErrors");
+  const std::string text = apply(baseline(), {{"        ca: 1.0\n", "        ca: 1.0\n        axial_a: {cd: 4.8, ca: 1.0, plate_diameter: 5}\n"}});
+  const std::string path = dir.write("c.yaml", text);
+  const std::string where = path + ":" + std::to_string(line_of(text, "- name: column")) +
+                            ": platform.hull.members[0] (column): end_a.plate diameter must be 0 (no plate) or >= the member's diameter 10, got 5";
+  const fs::path err = dir.path() / "stability.txt";
+  int rc = std::system((quote(FOWT_CLI) + " stability " + quote(path) + " -o " + quote(dir.path().string()) +
+                        " </dev/null >/dev/null 2>" + quote(err.string())).c_str());
+  ASSERT_TRUE(rc != -1 && WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(read_file(err).find(where), std::string::npos) << "expected '" << where << "' in:\n" << read_file(err);
+  // Two designs: the plate 5 m (refused by the build) and 12 m (a valid plate under the 10 m column).
+  const std::string study = dir.write("study.yaml", "fowtsim_sweep: 1\nbase: " + path +
+                                                        "\nparameters:\n  - {name: plate_m, set: platform.hull.members.0.axial_a.plate_diameter, values: [5, 12]}\n"
+                                                        "stages:\n  linear: {}\n");
+  const fs::path out = dir.path() / "sweep";
+  rc = std::system((quote(FOWT_CLI) + " sweep " + quote(study) + " -o " + quote(out.string()) + " --threads 1 </dev/null >/dev/null 2>&1").c_str());
+  ASSERT_TRUE(rc != -1 && WIFEXITED(rc));
+  const std::string d1 = read_file(out / "designs" / "d0001_linear.csv"), d2 = read_file(out / "designs" / "d0002_linear.csv");
+  EXPECT_NE(d1.find("failed: " + where.substr(0, where.find("got 5"))), std::string::npos) << d1;
+  EXPECT_NE(d2.find("ok"), std::string::npos) << d2;
+}
