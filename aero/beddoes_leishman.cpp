@@ -90,6 +90,130 @@ BeddoesLeishmanResult BeddoesLeishman::static_result(double alpha) const {
   return r;
 }
 
+namespace {
+
+/// The time-constant modifiers and the vortex clock for the next step (Damiani & Hayman section 1.9,
+/// Minnema/Pierce rules), from this step's separation point f'', lagged normal force Cn' and the
+/// pitch rates' directions against alpha0 (kaf = K_alpha,f (alpha_f - alpha0), kqf the same of K_q,f).
+void vortex_rules(const UaCoefficients& p, const BeddoesLeishmanState& prev, double fpp, double cn_prime, double kaf,
+                  double kqf, double ds, BeddoesLeishmanState& next) {
+  const double t_sh = 2.0 * (1.0 - fpp) / p.st_sh;
+  const bool lesf = cn_prime > p.cn1 || cn_prime < p.cn2;  // leading-edge separation possible
+  const bool tesf = fpp < prev.fpp;                        // separation point moving towards the leading edge
+  const bool vrtx = prev.tau_v <= p.t_vl && prev.tau_v > 0.0;  // a vortex over the chord
+  double sigma1 = 1.0;
+  if (tesf) {
+    if (kaf < 0.0) sigma1 = 2.0;  // < 0: moving towards alpha0
+    else if (!lesf) sigma1 = 1.0;
+    else if (prev.fpp <= 0.7) sigma1 = 2.0;
+    else sigma1 = 1.75;
+  } else {
+    if (!lesf) sigma1 = 0.5;
+    if (vrtx) sigma1 = 0.25;
+    if (kaf > 0.0) sigma1 = 0.75;
+  }
+  double sigma3 = 1.0;
+  if (prev.tau_v <= 2.0 * p.t_vl && prev.tau_v >= p.t_vl) {
+    sigma3 = tesf ? 3.0 : 4.0;
+  } else if (vrtx) {
+    sigma3 = kaf < 0.0 ? 2.0 : 1.0;
+  } else if (kaf < 0.0) {
+    sigma3 = 4.0;
+  }
+  if (!tesf && kqf < 0.0) sigma3 = 1.0;
+  double tau_v = prev.tau_v;
+  if (tau_v > 0.0 || lesf) tau_v += ds;
+  if (tau_v >= p.t_vl + t_sh && tesf) tau_v = 0.0;
+  next.sigma1 = sigma1;
+  next.sigma3 = sigma3;
+  next.tau_v = tau_v;
+}
+
+/// The outputs blended towards the static polar's `s` with the cut-outs' weight w < 1.
+void blend_to_static(BeddoesLeishmanResult& r, const BeddoesLeishmanResult& s, double w) {
+  r.cn = w * r.cn + (1.0 - w) * s.cn;
+  r.cc = w * r.cc + (1.0 - w) * s.cc;
+  r.cm = w * r.cm + (1.0 - w) * s.cm;
+  r.cl = w * r.cl + (1.0 - w) * s.cl;
+  r.cd = w * r.cd + (1.0 - w) * s.cd;
+}
+
+}  // namespace
+
+BeddoesLeishman::AttachedFlow BeddoesLeishman::attached_flow(const BeddoesLeishmanState& prev, double alpha, const Flow& fl,
+                                                             bool first, BeddoesLeishmanState& n) const {
+  const UaCoefficients& p = ua_;
+  const double U = fl.u, M = fl.mach, beta = fl.beta, beta2 = fl.beta2, c = fl.chord, dt = fl.dt, ds = fl.ds;
+  const double cna = p.c_nalpha_per_rad, cna_circ = fl.cna_circ;
+  const double alpha0 = p.alpha0_rad;
+  AttachedFlow at;
+  // Filtered angle of attack and pitch rate (1.7, 1.8).
+  const double af_m1 = first ? alpha : prev.alpha_filt;
+  const double cutoff_hz = std::max(1.0, U) * p.filt_cutoff / (kPi * c);
+  const double lp = std::exp(-2.0 * kPi * dt * cutoff_hz);
+  n.alpha_filt = lp * af_m1 + (1.0 - lp) * alpha;
+  at.dalpha0 = n.alpha_filt - alpha0;
+  const double kalpha = first ? 0.0 : (n.alpha_filt - af_m1) / dt;
+  const double kalpha_f_m1 = first ? 0.0 : prev.kalpha_f;
+  n.q = kalpha * c / U;
+  const double q_m1 = first ? n.q : prev.q, q_f_m1 = first ? n.q : prev.q_f;
+  n.q_f = lp * q_f_m1 + (1.0 - lp) * n.q;
+  n.kalpha_f = n.q_f * U / c;
+  const double kq = first ? 0.0 : (n.q - q_m1) / dt;
+  const double kq_f_m1 = first ? 0.0 : prev.kq_f;
+  n.kq_f = lp * kq_f_m1 + (1.0 - lp) * kq;
+
+  // Attached flow: impulsive and circulatory normal force (1.10-1.20).
+  const double ab = p.a1 * p.b1 + p.a2 * p.b2;
+  const double k_alpha = 1.0 / ((1.0 - M) + 0.5 * cna * M * M * beta * ab);
+  const double k_q = 1.0 / ((1.0 - M) + cna * M * M * beta * ab);
+  const double t_i = c / a_s_;
+  const double t_alpha = 0.75 * t_i * k_alpha, t_q = 0.75 * t_i * k_q;
+  n.kp_alpha = deficiency(dt, t_alpha, prev.kp_alpha, n.kalpha_f, kalpha_f_m1);
+  at.cn_alpha_nc = 4.0 * 0.75 * k_alpha * c / U * (n.kalpha_f - n.kp_alpha);  // 4 T_alpha / M (...)
+  n.kp_q = deficiency(dt, t_q, prev.kp_q, n.kq_f, kq_f_m1);
+  const double cn_q_nc = -0.75 * k_q * c / U * (n.kq_f - n.kp_q);  // -T_q / M (...)
+  at.cn_nc = at.cn_alpha_nc + cn_q_nc;
+  const double dalf = n.alpha_filt - af_m1;
+  n.x1 = deficiency(ds * beta2 * p.b1, 1.0, prev.x1, p.a1 * dalf, 0.0);
+  n.x2 = deficiency(ds * beta2 * p.b2, 1.0, prev.x2, p.a2 * dalf, 0.0);
+  at.alpha_e = (n.alpha_filt - alpha0) - n.x1 - n.x2;  // from alpha0
+  at.cn_circ = cna_circ * at.alpha_e;
+  n.k3p_q = deficiency(p.b5 * beta2 * ds, 1.0, prev.k3p_q, p.a5 * (n.q_f - q_f_m1), 0.0);
+  const double cm_q_circ = -cna * (n.q_f - n.k3p_q) * c / (16.0 * beta * U);
+  n.cn_pot = at.cn_circ + at.cn_nc;
+  const double k_mq = 7.0 / (15.0 * (1.0 - M) + 1.5 * cna * p.a5 * p.b5 * beta * M * M);
+  n.kpp_q = deficiency(dt, k_mq * k_mq * t_i, prev.kpp_q, n.kq_f, kq_f_m1);
+  const double cm_q_nc = -cn_q_nc / 4.0 - k_alpha * k_alpha * c / U * (n.kq_f - n.kpp_q) / 3.0;  // Minnema/Pierce (1.31)
+  at.cm_common = cm_q_circ - at.cn_alpha_nc / 4.0 + cm_q_nc;
+  at.cc_pot = at.cn_circ * std::tan(at.alpha_e + alpha0);
+  return at;
+}
+
+double BeddoesLeishman::separation(const BeddoesLeishmanState& prev, const Flow& fl, const AttachedFlow& at, bool first,
+                                   BeddoesLeishmanState& n) const {
+  const UaCoefficients& p = ua_;
+  const double ds = fl.ds, cna_circ = fl.cna_circ, alpha0 = p.alpha0_rad;
+  // Leading-edge pressure lag and trailing-edge separation (1.32-1.40).
+  const double cn_pot_m1 = first ? n.cn_pot : prev.cn_pot;
+  n.dp = deficiency(ds, p.t_p, prev.dp, n.cn_pot, cn_pot_m1);
+  n.cn_prime = n.cn_pot - n.dp;
+  n.alpha_f = n.cn_prime / cna_circ + alpha0;
+  double unused = 0.0;
+  n.fprime = 1.0;
+  f_lookup(n.alpha_f, cna_circ, n.fprime, unused);
+  const double t_f = p.t_f0 / prev.sigma1;
+  n.df = first ? 0.0 : deficiency(ds, t_f, prev.df, n.fprime, prev.fprime);
+  n.fpp = n.fprime - n.df;
+  n.fprime_c = fc_lookup(n.alpha_f, cna_circ);
+  n.df_c = first ? 0.0 : deficiency(ds, p.t_f0, prev.df_c, n.fprime_c, prev.fprime_c);
+  n.fpp_c = n.fprime_c - n.df_c;
+  double f_e = 1.0, cn_fs = 0.0;
+  f_lookup(at.alpha_e + alpha0, cna_circ, f_e, cn_fs);
+  n.dalpha_f = first ? 0.0 : deficiency(ds, 0.1 * t_f, prev.dalpha_f, n.alpha_f, prev.alpha_f);
+  return at.cn_nc + cna_circ * at.alpha_e * n.fpp + cn_fs * (1.0 - n.fpp);
+}
+
 BeddoesLeishmanResult BeddoesLeishman::step(const BeddoesLeishmanState& prev, double alpha_in, double u_in,
                                             double c, double dt, BeddoesLeishmanState& next) const {
   const double alpha = wrap_to_pi(alpha_in);
@@ -109,80 +233,29 @@ BeddoesLeishmanResult BeddoesLeishman::step(const BeddoesLeishmanState& prev, do
     return r;
   }
   const UaCoefficients& p = ua_;
-  const double U = std::abs(u_in) < kUMin ? (u_in < 0.0 ? -kUMin : kUMin) : u_in;
-  const double M = std::clamp(U / a_s_, -kMaxMach, kMaxMach);
-  const double beta2 = 1.0 - M * M, beta = std::sqrt(beta2);
-  const double cna = p.c_nalpha_per_rad, cna_circ = cna / beta;
-  const double alpha0 = p.alpha0_rad;
-
-  // Filtered angle of attack and pitch rate (1.7, 1.8).
-  const double ds = 2.0 * U * dt / c;
-  const double af_m1 = first ? alpha : prev.alpha_filt;
-  const double cutoff_hz = std::max(1.0, U) * p.filt_cutoff / (kPi * c);
-  const double lp = std::exp(-2.0 * kPi * dt * cutoff_hz);
-  const double alpha_filt = lp * af_m1 + (1.0 - lp) * alpha;
-  const double dalpha0 = alpha_filt - alpha0;
-  const double kalpha = first ? 0.0 : (alpha_filt - af_m1) / dt;
-  const double kalpha_f_m1 = first ? 0.0 : prev.kalpha_f;
-  const double q = kalpha * c / U;
-  const double q_m1 = first ? q : prev.q, q_f_m1 = first ? q : prev.q_f;
-  const double q_f = lp * q_f_m1 + (1.0 - lp) * q;
-  const double kalpha_f = q_f * U / c;
-  const double kq = first ? 0.0 : (q - q_m1) / dt;
-  const double kq_f_m1 = first ? 0.0 : prev.kq_f;
-  const double kq_f = lp * kq_f_m1 + (1.0 - lp) * kq;
-
-  // Attached flow: impulsive and circulatory normal force (1.10-1.20).
-  const double ab = p.a1 * p.b1 + p.a2 * p.b2;
-  const double k_alpha = 1.0 / ((1.0 - M) + 0.5 * cna * M * M * beta * ab);
-  const double k_q = 1.0 / ((1.0 - M) + cna * M * M * beta * ab);
-  const double t_i = c / a_s_;
-  const double t_alpha = 0.75 * t_i * k_alpha, t_q = 0.75 * t_i * k_q;
-  const double kp_alpha = deficiency(dt, t_alpha, prev.kp_alpha, kalpha_f, kalpha_f_m1);
-  const double cn_alpha_nc = 4.0 * 0.75 * k_alpha * c / U * (kalpha_f - kp_alpha);  // 4 T_alpha / M (...)
-  const double kp_q = deficiency(dt, t_q, prev.kp_q, kq_f, kq_f_m1);
-  const double cn_q_nc = -0.75 * k_q * c / U * (kq_f - kp_q);  // -T_q / M (...)
-  const double cn_nc = cn_alpha_nc + cn_q_nc;
-  const double dalf = alpha_filt - af_m1;
-  const double x1 = deficiency(ds * beta2 * p.b1, 1.0, prev.x1, p.a1 * dalf, 0.0);
-  const double x2 = deficiency(ds * beta2 * p.b2, 1.0, prev.x2, p.a2 * dalf, 0.0);
-  const double alpha_e = (alpha_filt - alpha0) - x1 - x2;  // from alpha0
-  const double cn_circ = cna_circ * alpha_e;
-  const double k3p_q = deficiency(p.b5 * beta2 * ds, 1.0, prev.k3p_q, p.a5 * (q_f - q_f_m1), 0.0);
-  const double cm_q_circ = -cna * (q_f - k3p_q) * c / (16.0 * beta * U);
-  const double cn_pot = cn_circ + cn_nc;
-  const double k_mq = 7.0 / (15.0 * (1.0 - M) + 1.5 * cna * p.a5 * p.b5 * beta * M * M);
-  const double kpp_q = deficiency(dt, k_mq * k_mq * t_i, prev.kpp_q, kq_f, kq_f_m1);
-  const double cm_q_nc = -cn_q_nc / 4.0 - k_alpha * k_alpha * c / U * (kq_f - kpp_q) / 3.0;  // Minnema/Pierce (1.31)
-  const double cc_pot = cn_circ * std::tan(alpha_e + alpha0);
-
-  // Leading-edge pressure lag and trailing-edge separation (1.32-1.40).
-  const double cn_pot_m1 = first ? cn_pot : prev.cn_pot;
-  const double dp = deficiency(ds, p.t_p, prev.dp, cn_pot, cn_pot_m1);
-  const double cn_prime = cn_pot - dp;
-  const double alpha_f = cn_prime / cna_circ + alpha0;
-  double fprime = 1.0, unused = 0.0;
-  f_lookup(alpha_f, cna_circ, fprime, unused);
-  const double t_f = p.t_f0 / prev.sigma1;
-  const double df = first ? 0.0 : deficiency(ds, t_f, prev.df, fprime, prev.fprime);
-  const double fpp = fprime - df;
-  const double fprime_c = fc_lookup(alpha_f, cna_circ);
-  const double df_c = first ? 0.0 : deficiency(ds, p.t_f0, prev.df_c, fprime_c, prev.fprime_c);
-  const double fpp_c = fprime_c - df_c;
-  double f_e = 1.0, cn_fs = 0.0;
-  f_lookup(alpha_e + alpha0, cna_circ, f_e, cn_fs);
-  const double cn_fs_total = cn_nc + cna_circ * alpha_e * fpp + cn_fs * (1.0 - fpp);
-  const double dalpha_f = first ? 0.0 : deficiency(ds, 0.1 * t_f, prev.dalpha_f, alpha_f, prev.alpha_f);
+  Flow fl;
+  fl.u = std::abs(u_in) < kUMin ? (u_in < 0.0 ? -kUMin : kUMin) : u_in;
+  fl.mach = std::clamp(fl.u / a_s_, -kMaxMach, kMaxMach);
+  fl.beta2 = 1.0 - fl.mach * fl.mach;
+  fl.beta = std::sqrt(fl.beta2);
+  fl.cna_circ = p.c_nalpha_per_rad / fl.beta;
+  fl.chord = c;
+  fl.dt = dt;
+  fl.ds = 2.0 * fl.u * dt / c;
+  BeddoesLeishmanState& n = next;  // not `prev` (step's contract)
+  const AttachedFlow at = attached_flow(prev, alpha, fl, first, n);
+  const double cn_fs_total = separation(prev, fl, at, first, n);
+  const double ds = fl.ds;
 
   // Leading-edge vortex (1.47-1.52).
-  const double sq = 0.5 + 0.5 * std::sqrt(std::max(0.0, fpp));
-  const double c_v = cn_circ * (1.0 - sq * sq);
+  const double sq = 0.5 + 0.5 * std::sqrt(std::max(0.0, n.fpp));
+  n.c_v = at.cn_circ * (1.0 - sq * sq);
   const double t_v = p.t_v0 / prev.sigma3;
-  double cn_v = 0.0;
+  n.cn_v = 0.0;
   if (!first) {
-    cn_v = prev.tau_v > p.t_vl && kalpha_f * dalpha0 > 0.0 ? prev.cn_v * std::exp(-ds / t_v)
-                                                           : deficiency(ds, t_v, prev.cn_v, c_v, prev.c_v);
-    cn_v = std::max(0.0, cn_v);
+    n.cn_v = prev.tau_v > p.t_vl && n.kalpha_f * at.dalpha0 > 0.0 ? prev.cn_v * std::exp(-ds / t_v)
+                                                                 : deficiency(ds, t_v, prev.cn_v, n.c_v, prev.c_v);
+    n.cn_v = std::max(0.0, n.cn_v);
   }
 
   // Outputs (1.53-1.58), then the cut-outs.
@@ -190,96 +263,32 @@ BeddoesLeishmanResult BeddoesLeishman::step(const BeddoesLeishmanState& prev, do
   if (first) {
     r = static_result(alpha);
   } else {
-    const double cn = cn_fs_total + (prev.tau_v > 0.0 ? cn_v : 0.0);
-    const double cc_fs = cc_pot * (std::sqrt(std::max(0.0, fpp_c)) - kGonzalez);
-    const double cc = cc_fs + cn_v * alpha_e * (1.0 - prev.tau_v / p.t_vl);
+    const double cn = cn_fs_total + (prev.tau_v > 0.0 ? n.cn_v : 0.0);
+    const double cc_fs = at.cc_pot * (std::sqrt(std::max(0.0, n.fpp_c)) - kGonzalez);
+    const double cc = cc_fs + n.cn_v * at.alpha_e * (1.0 - prev.tau_v / p.t_vl);
     const double ca = std::cos(alpha), sa = std::sin(alpha);
     r.cl = cn * ca + cc * sa;
     r.cd = cn * sa - cc * ca + p.cd0;
     r.cn = r.cl * ca + r.cd * sa;
     r.cc = r.cl * sa - r.cd * ca;
-    const double cm_common = cm_q_circ - cn_alpha_nc / 4.0 + cm_q_nc;
-    const double cm_fs = polar_.at(alpha_f - dalpha_f).cm + cm_common;
-    const double cm_v = -p.x_cp_bar * (1.0 - std::cos(kPi * prev.tau_v / p.t_vl)) * cn_v;
+    const double cm_fs = polar_.at(n.alpha_f - n.dalpha_f).cm + at.cm_common;
+    const double cm_v = -p.x_cp_bar * (1.0 - std::cos(kPi * prev.tau_v / p.t_vl)) * n.cn_v;
     r.cm = cm_fs + cm_v;
     const double w = (1.0 - blend_cosine(std::abs(alpha), p.ua_cutout_rad - kCutoutBlend, p.ua_cutout_rad)) *
-                     blend_cosine(std::abs(U), kUMin, 1.0);
+                     blend_cosine(std::abs(fl.u), kUMin, 1.0);
     r.weight = w;
-    if (w < 1.0) {
-      const BeddoesLeishmanResult s = static_result(alpha);
-      r.cn = w * r.cn + (1.0 - w) * s.cn;
-      r.cc = w * r.cc + (1.0 - w) * s.cc;
-      r.cm = w * r.cm + (1.0 - w) * s.cm;
-      r.cl = w * r.cl + (1.0 - w) * s.cl;
-      r.cd = w * r.cd + (1.0 - w) * s.cd;
-    }
+    if (w < 1.0) blend_to_static(r, static_result(alpha), w);
   }
-  r.cn_circ = cn_circ;
-  r.cn_nc = cn_nc;
-  r.fpp = fpp;
+  r.cn_circ = at.cn_circ;
+  r.cn_nc = at.cn_nc;
+  r.fpp = n.fpp;
 
-  // The other states for the next step (Damiani & Hayman section 1.9, Minnema/Pierce rules).
-  const double t_sh = 2.0 * (1.0 - fpp) / p.st_sh;
-  const bool lesf = cn_prime > p.cn1 || cn_prime < p.cn2;  // leading-edge separation possible
-  const bool tesf = fpp < prev.fpp;                        // separation point moving towards the leading edge
-  const bool vrtx = prev.tau_v <= p.t_vl && prev.tau_v > 0.0;  // a vortex over the chord
-  const double kaf = kalpha_f * dalpha0;                   // < 0: moving towards alpha0
-  double sigma1 = 1.0;
-  if (tesf) {
-    if (kaf < 0.0) sigma1 = 2.0;
-    else if (!lesf) sigma1 = 1.0;
-    else if (prev.fpp <= 0.7) sigma1 = 2.0;
-    else sigma1 = 1.75;
-  } else {
-    if (!lesf) sigma1 = 0.5;
-    if (vrtx) sigma1 = 0.25;
-    if (kaf > 0.0) sigma1 = 0.75;
-  }
-  double sigma3 = 1.0;
-  if (prev.tau_v <= 2.0 * p.t_vl && prev.tau_v >= p.t_vl) {
-    sigma3 = tesf ? 3.0 : 4.0;
-  } else if (vrtx) {
-    sigma3 = kaf < 0.0 ? 2.0 : 1.0;
-  } else if (kaf < 0.0) {
-    sigma3 = 4.0;
-  }
-  if (!tesf && kq_f * dalpha0 < 0.0) sigma3 = 1.0;
-  double tau_v = prev.tau_v;
-  if (tau_v > 0.0 || lesf) tau_v += ds;
-  if (tau_v >= p.t_vl + t_sh && tesf) tau_v = 0.0;
-
-  next.alpha = alpha;
-  next.alpha_filt = alpha_filt;
-  next.q = q;
-  next.q_f = q_f;
-  next.kalpha_f = kalpha_f;
-  next.kq_f = kq_f;
-  next.x1 = x1;
-  next.x2 = x2;
-  next.kp_alpha = kp_alpha;
-  next.kp_q = kp_q;
-  next.k3p_q = k3p_q;
-  next.kpp_q = kpp_q;
-  next.dp = dp;
-  next.cn_pot = cn_pot;
-  next.cn_prime = cn_prime;
-  next.fprime = fprime;
-  next.df = df;
-  next.fpp = fpp;
-  next.fprime_c = fprime_c;
-  next.df_c = df_c;
-  next.fpp_c = fpp_c;
-  next.alpha_f = alpha_f;
-  next.dalpha_f = dalpha_f;
-  next.cn_v = cn_v;
-  next.c_v = c_v;
-  next.tau_v = tau_v;
-  next.sigma1 = sigma1;
-  next.sigma3 = sigma3;
-  next.cl = r.cl;
-  next.cd = r.cd;
-  next.cm = r.cm;
-  next.steps = prev.steps + 1;
+  vortex_rules(p, prev, n.fpp, n.cn_prime, n.kalpha_f * at.dalpha0, n.kq_f * at.dalpha0, ds, n);
+  n.alpha = alpha;
+  n.cl = r.cl;
+  n.cd = r.cd;
+  n.cm = r.cm;
+  n.steps = prev.steps + 1;
   return r;
 }
 

@@ -99,6 +99,30 @@ class BeddoesLeishman {
   /// The static outputs at alpha (no UA), with Cn, Cc without Cd0 as AeroDyn forms them.
   BeddoesLeishmanResult static_result(double alpha) const;
 
+  /// A step's flow: relative speed (at least kUMin), Mach number and its compressibility factors,
+  /// the circulatory lift slope, chord, step and the distance travelled in semi-chords.
+  struct Flow {
+    double u = 0, mach = 0, beta = 1, beta2 = 1, cna_circ = 0, chord = 0, dt = 0, ds = 0;
+  };
+  /// The attached-flow part of a step's outputs (the rest is in the next state).
+  struct AttachedFlow {
+    double dalpha0 = 0;      ///< filtered alpha from alpha0
+    double cn_alpha_nc = 0;  ///< impulsive normal force of the angle's rate
+    double cn_nc = 0;        ///< impulsive normal force
+    double alpha_e = 0;      ///< effective angle from alpha0
+    double cn_circ = 0;      ///< circulatory normal force
+    double cm_common = 0;    ///< the pitching moment's attached-flow part
+    double cc_pot = 0;       ///< the potential chordwise force
+  };
+  /// Filtered alpha and pitch rate, the impulsive and circulatory loads (1.7-1.31); writes their
+  /// states to `n`.
+  AttachedFlow attached_flow(const BeddoesLeishmanState& prev, double alpha, const Flow& fl, bool first,
+                             BeddoesLeishmanState& n) const;
+  /// Leading-edge pressure lag and trailing-edge separation (1.32-1.40); writes their states to `n`,
+  /// returns the normal force of the separated flow (without the vortex).
+  double separation(const BeddoesLeishmanState& prev, const Flow& fl, const AttachedFlow& at, bool first,
+                    BeddoesLeishmanState& n) const;
+
   AirfoilPolar polar_;
   UaCoefficients ua_;
   double a_s_ = 335.0;

@@ -3,6 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include <unistd.h>
+
+#include <variant>
+
+#include "aero/full_field_wind.hpp"
 #include "hydro/sea_state.hpp"
 
 namespace fowt::analysis {
@@ -20,6 +25,9 @@ RunEstimate estimate_run(const coupling::SystemDefinition& sys, std::size_t chan
                              : (sys.out.format == coupling::OutputFormat::binary ? 8.0 : 2.0) * static_cast<double>(channels);
   e.output_bytes = e.rows * per_row;
   e.wave_components = hydro::discretise(sys.waves, sys.sea, sys.wave_discretisation).size();
+  if (sys.out.format != coupling::OutputFormat::text) e.memory_bytes += e.rows * 8.0 * static_cast<double>(channels);
+  if (const auto* ff = std::get_if<aero::FullFieldWindDefinition>(&sys.wind); ff && ff->data)
+    e.memory_bytes += 4.0 * static_cast<double>(ff->data->grid.size() + ff->data->tower.size());
   return e;
 }
 
@@ -33,7 +41,26 @@ std::string byte_text(double b) {
   return s;
 }
 
-std::vector<std::string> estimate_warnings(const RunEstimate& e) {
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
+namespace {
+/// What holds the memory and what to change.
+std::string memory_text(const RunEstimate& e) {
+  return byte_text(e.memory_bytes) + " of memory (a binary output's rows are held until its end, " +
+         std::to_string(e.channels) + " channels; a full-field wind's grid): outputs.format: text writes the rows as "
+         "they come, or raise outputs.decimation, choose fewer channels, shorten simulation.t_end";
+}
+}  // namespace
+
+std::string memory_refusal(const RunEstimate& e, double physical) {
+  if (!(physical > 0.0) || !(e.memory_bytes > physical)) return "";
+  return "the run would need about " + memory_text(e) + "; this machine has " + byte_text(physical);
+}
+
+std::vector<std::string> estimate_warnings(const RunEstimate& e, double physical) {
   std::vector<std::string> w;
   char s[400];
   if (e.steps > 1e8) {
@@ -52,6 +79,8 @@ std::vector<std::string> estimate_warnings(const RunEstimate& e) {
                   e.wave_components);
     w.push_back(s);
   }
+  if (physical > 0.0 && e.memory_bytes > 0.25 * physical && e.memory_bytes <= physical)
+    w.push_back("about " + memory_text(e) + " (this machine has " + byte_text(physical) + ")");
   return w;
 }
 

@@ -170,7 +170,9 @@ std::unique_ptr<analysis::Simulation> build_located(const io::LoadedCase& c, con
 /// Before the run (issue #25 item 6): its cost said when it is large, and an output that cannot fit
 /// the free space of its folder refused (exit 2, nothing simulated).
 void check_resources(const analysis::RunEstimate& e, const std::string& out_dir) {
-  for (const std::string& w : analysis::estimate_warnings(e)) std::fprintf(stderr, "fowtsim: warning: %s\n", w.c_str());
+  const double ram = analysis::physical_memory_bytes();
+  for (const std::string& w : analysis::estimate_warnings(e, ram)) std::fprintf(stderr, "fowtsim: warning: %s\n", w.c_str());
+  if (const std::string why = analysis::memory_refusal(e, ram); !why.empty()) throw InputError("run: " + why);
   std::error_code ec;
   const fs::space_info sp = fs::space(out_dir, ec);
   if (!ec && e.output_bytes > static_cast<double>(sp.available)) {
@@ -235,6 +237,88 @@ void write_events(const std::string& path, const analysis::RunSummary& s) {
   });
 }
 
+/// A restart of another model (case, --set values or data files changed) is refused.
+void refuse_other_model(const RunArgs& a, const io::Checkpoint& chk, const std::string& model_hash) {
+  if (chk.info.model_hash == model_hash) return;
+  throw InputError("run --restart " + a.restart + ": the checkpoint is of another model (model hash " +
+                   chk.info.model_hash + ", " + a.case_path + " with these --set values and data files: " +
+                   model_hash + "); it was written for " + chk.info.case_path +
+                   (chk.info.overrides.empty() ? "" : " with --set values") + ": restart with the same case, its files and --set values");
+}
+
+/// What checkpoints need of the run: models whose state can be saved, a text .out.
+void refuse_checkpoints(const RunArgs& a, bool restart, const analysis::Simulation& sim, const coupling::SystemDefinition& sys) {
+  const std::string opt = restart ? "--restart" : "--checkpoint-every";
+  if (const std::string why = sim.checkpoint_refusal(); !why.empty()) throw InputError("run " + opt + ": " + why);
+  if (sys.out.format != coupling::OutputFormat::text)
+    throw InputError("run " + opt + ": only a text .out can be continued by a restart (outputs.format: text); a "
+                     "binary .outb is written whole at the end");
+}
+
+/// The files a run writes in its folder.
+struct RunFiles {
+  std::string out, sum, events;
+};
+
+/// A numerical failure: the run's end as far as it went (the controller's last call, the rows
+/// flushed, the summary written with the failure: its time, steps, events), as a finished run's;
+/// then the failure thrown on with where the rows are.
+[[noreturn]] void end_with_failure(const NumericalError& e, analysis::Simulation& sim, io::TimeSeriesWriter& writer,
+                                   io::StagedOutput& staged, const RunArgs& a, const io::LoadedCase& c, double read_s,
+                                   const RunFiles& files) {
+  analysis::RunSummary failed;
+  try {
+    failed = sim.finish();
+  } catch (const std::exception&) {
+    failed.t_reached_s = sim.time_s();
+  }
+  writer.close();
+  staged.commit();
+  std::string why = e.what();
+  for (char& ch : why)
+    if (ch == '\n') ch = ' ';
+  std::string where = files.out;
+  try {
+    write_whole(files.sum, [&](std::ostream& f) {
+      write_summary(f, a, c, failed, read_s);
+      f << "failed: numerical failure at t = " << failed.t_reached_s << " s: " << why << "\n";
+    });
+    where += ", the summary in " + files.sum;
+  } catch (const OutputError& w) {
+    std::fprintf(stderr, "fowtsim: note: %s\n", w.what());
+  }
+  throw NumericalError(std::string(e.what()) + "\n(rows up to the failure are in " + where + ")");
+}
+
+/// A run's end: the summary and events written, what ended it said; its exit status (128 + the
+/// signal of an interrupted run).
+int finish_run(const RunArgs& a, const io::LoadedCase& c, const analysis::RunSummary& s, double read_s,
+               const std::optional<io::Checkpoint>& chk, const std::optional<CheckpointWriter>& chk_writer,
+               const RunFiles& files, bool bar) {
+  write_whole(files.sum, [&](std::ostream& f) {
+    write_summary(f, a, c, s, read_s);
+    if (chk) f << "restarted_from: " << a.restart << " at t = " << chk->info.time_s << " s\n";
+    if (chk_writer && chk_writer->written() > 0)
+      f << "checkpoints: " << chk_writer->written() << " written to " << chk_writer->path() << ", the last at t = "
+        << chk_writer->last_time_s() << " s, " << chk_writer->last_bytes() << " bytes\n"
+        << "checkpoint_wall_s: " << chk_writer->wall_s() << "\n";
+  });
+  write_events(files.events, s);
+  if (!s.ended_by.empty() && !a.quiet) std::fprintf(stderr, "fowtsim: the run ended early: %s\n", s.ended_by.c_str());
+  if (s.interrupted) {
+    if (bar) std::fputc('\n', stderr);
+    const int sig = interrupt_signal();
+    std::fprintf(stderr, "fowtsim: interrupted (%s) at t = %g s: %s holds the rows up to then, %s says so\n",
+                 signal_name(sig), s.t_reached_s, files.out.c_str(), files.sum.c_str());
+    return 128 + sig;
+  }
+  if (!a.quiet)
+    std::fprintf(stderr, "fowtsim: %g s simulated in %.2f s wall (%.0fx real time; set-up before the first step %.2f s) -> %s\n",
+                 s.t_reached_s, s.wall_s, s.wall_s > 0 ? s.t_reached_s / s.wall_s : 0.0, read_s + s.setup.total_s(),
+                 files.out.c_str());
+  return 0;
+}
+
 int run_case(RunArgs a) {
   const auto t_read = std::chrono::steady_clock::now();
   const std::optional<io::Checkpoint> chk = read_restart(a);
@@ -243,11 +327,7 @@ int run_case(RunArgs a) {
   // Read, then built once: the Simulation's build is the models' validation (io::read_any_case).
   const io::LoadedCase c = io::read_any_case(a.case_path, a.overrides, deck_options("run", a.allow, a.hydro));
   const std::string model_hash = io::checkpoint_model_hash(c);
-  if (chk && chk->info.model_hash != model_hash)
-    throw InputError("run --restart " + a.restart + ": the checkpoint is of another model (model hash " +
-                     chk->info.model_hash + ", " + a.case_path + " with these --set values and data files: " +
-                     model_hash + "); it was written for " + chk->info.case_path +
-                     (chk->info.overrides.empty() ? "" : " with --set values") + ": restart with the same case, its files and --set values");
+  if (chk) refuse_other_model(a, *chk, model_hash);
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_read).count();
   print_warnings(c);  // even with --quiet: they say how the case was read
   coupling::SystemDefinition sys = c.system;
@@ -255,23 +335,17 @@ int run_case(RunArgs a) {
   const std::unique_ptr<analysis::Simulation> built = build_located(c, sys);
   analysis::Simulation& sim = *built;
   const bool checkpoints = chk || a.checkpoint_every_s > 0.0;
-  if (checkpoints) {
-    const std::string opt = chk ? "--restart" : "--checkpoint-every";
-    if (const std::string why = sim.checkpoint_refusal(); !why.empty()) throw InputError("run " + opt + ": " + why);
-    if (sys.out.format != coupling::OutputFormat::text)
-      throw InputError("run " + opt + ": only a text .out can be continued by a restart (outputs.format: text); a "
-                       "binary .outb is written whole at the end");
-  }
+  if (checkpoints) refuse_checkpoints(a, chk.has_value(), sim, sys);
   io::require_output_dir(a.out_dir, "run");
   check_resources(analysis::estimate_run(sys, sim.channels().size()), a.out_dir);
   const std::string stem = fs::path(a.case_path).stem().string();
   // <case>.out, or <case>.outb with outputs.format: binary (io/output_table.hpp).
-  const std::string out_path = (fs::path(a.out_dir) / (stem + io::output_extension(sys.out.format))).string();
-  const std::string sum_path = (fs::path(a.out_dir) / (stem + ".sum.txt")).string();
-  const std::string ev_path = (fs::path(a.out_dir) / (stem + ".events.csv")).string();
+  const RunFiles files{(fs::path(a.out_dir) / (stem + io::output_extension(sys.out.format))).string(),
+                       (fs::path(a.out_dir) / (stem + ".sum.txt")).string(), (fs::path(a.out_dir) / (stem + ".events.csv")).string()};
+  const std::string& out_path = files.out;
   // One run at a time writes DIR/<case>.*: a second one is refused while the first lives.
   const io::OutputLock lock((fs::path(a.out_dir) / (stem + ".lock")).string(), out_path, "run");
-  for (const std::string& p : {sum_path, ev_path})
+  for (const std::string& p : {files.sum, files.events})
     if (fs::is_directory(p)) throw InputError("run: cannot write " + p + ": it is a folder");
   std::vector<std::string> title = {
       "These predictions were generated by fowtsim " + std::string(FOWT_VERSION) + ".",
@@ -317,30 +391,7 @@ int run_case(RunArgs a) {
     }
   } catch (const NumericalError& e) {
     if (bar) std::fputc('\n', stderr);
-    // The run's end as far as it went: the controller's last call, the rows flushed, the summary
-    // written with the failure (its time, steps, events), as a finished run's.
-    analysis::RunSummary failed;
-    try {
-      failed = sim.finish();
-    } catch (const std::exception&) {
-      failed.t_reached_s = sim.time_s();
-    }
-    writer.close();
-    staged.commit();
-    std::string why = e.what();
-    for (char& ch : why)
-      if (ch == '\n') ch = ' ';
-    std::string where = out_path;
-    try {
-      write_whole(sum_path, [&](std::ostream& f) {
-        write_summary(f, a, c, failed, read_s);
-        f << "failed: numerical failure at t = " << failed.t_reached_s << " s: " << why << "\n";
-      });
-      where += ", the summary in " + sum_path;
-    } catch (const OutputError& w) {
-      std::fprintf(stderr, "fowtsim: note: %s\n", w.what());
-    }
-    throw NumericalError(std::string(e.what()) + "\n(rows up to the failure are in " + where + ")");
+    end_with_failure(e, sim, writer, staged, a, c, read_s, files);
   } catch (const OutputError&) {
     if (bar) std::fputc('\n', stderr);
     throw;
@@ -353,28 +404,7 @@ int run_case(RunArgs a) {
     fs::remove(rows_from, ec);
   }
   for (const std::string& n : writer.notes()) std::fprintf(stderr, "fowtsim: note: %s\n", n.c_str());
-  write_whole(sum_path, [&](std::ostream& f) {
-    write_summary(f, a, c, s, read_s);
-    if (chk) f << "restarted_from: " << a.restart << " at t = " << chk->info.time_s << " s\n";
-    if (chk_writer && chk_writer->written() > 0)
-      f << "checkpoints: " << chk_writer->written() << " written to " << chk_writer->path() << ", the last at t = "
-        << chk_writer->last_time_s() << " s, " << chk_writer->last_bytes() << " bytes\n"
-        << "checkpoint_wall_s: " << chk_writer->wall_s() << "\n";
-  });
-  write_events(ev_path, s);
-  if (!s.ended_by.empty() && !a.quiet) std::fprintf(stderr, "fowtsim: the run ended early: %s\n", s.ended_by.c_str());
-  if (s.interrupted) {
-    if (bar) std::fputc('\n', stderr);
-    const int sig = interrupt_signal();
-    std::fprintf(stderr, "fowtsim: interrupted (%s) at t = %g s: %s holds the rows up to then, %s says so\n",
-                 signal_name(sig), s.t_reached_s, out_path.c_str(), sum_path.c_str());
-    return 128 + sig;
-  }
-  if (!a.quiet)
-    std::fprintf(stderr, "fowtsim: %g s simulated in %.2f s wall (%.0fx real time; set-up before the first step %.2f s) -> %s\n",
-                 s.t_reached_s, s.wall_s, s.wall_s > 0 ? s.t_reached_s / s.wall_s : 0.0, read_s + s.setup.total_s(),
-                 out_path.c_str());
-  return 0;
+  return finish_run(a, c, s, read_s, chk, chk_writer, files, bar);
 }
 
 }  // namespace
@@ -412,7 +442,9 @@ Action add_check(CLI::App& cli) {
     const std::unique_ptr<analysis::Simulation> built = build_located(c, sys);
     const analysis::Simulation& sim = *built;
     const analysis::RunEstimate e = analysis::estimate_run(sys, sim.channels().size());
-    for (const std::string& w : analysis::estimate_warnings(e)) std::fprintf(stderr, "fowtsim: warning: %s\n", w.c_str());
+    const double ram = analysis::physical_memory_bytes();
+    for (const std::string& w : analysis::estimate_warnings(e, ram)) std::fprintf(stderr, "fowtsim: warning: %s\n", w.c_str());
+    if (const std::string why = analysis::memory_refusal(e, ram); !why.empty()) std::fprintf(stderr, "fowtsim: warning: a run %s\n", why.c_str());
     char valid[512];
     std::snprintf(valid, sizeof valid, "%s: valid (%zu hull members, %zu output channels; a run: %.3g steps, %s of output, %zu wave components)",
                   a->case_path.c_str(), c.system.hull.members.size(), sim.channels().size(), e.steps,

@@ -360,7 +360,6 @@ void Hull::member_flow_loads(const MemberData& m, const MemberGeometry& g, std::
   const WaveKinematicsCache* cache = c.cache;
   const WaveField* field = c.field;
   const Vec3& w_b = body.omega_rads;
-  const std::size_t ns = strips_.size();
   const Mat3 unit_am = unit_added_mass(m, g);
   // A strip's centre lies on the axis, r(c) = r_a + c t from the reference point (c its axial
   // position, t = g.t), and moves with v(c) = v_a + c (w x t): the loads' moments and the added
@@ -446,7 +445,20 @@ void Hull::member_flow_loads(const MemberData& m, const MemberGeometry& g, std::
       m_in -= sw * r_a.cross(qa) + sc * (r_a.cross(qt) + t.cross(qa)) + scc * t.cross(qt);
     }
   }
-  // Ends.
+  ml.drag = {f_drag, m_drag};
+  ml.inertia = {f_in, m_in};
+  end_flow_loads(m, g, im, level, c, ml, added_mass);  // adds the ends' drag and inertia
+}
+
+void Hull::end_flow_loads(const MemberData& m, const MemberGeometry& g, std::size_t im, double level, const EvalContext& c,
+                          MemberLoads& ml, Mat6& added_mass) const {
+  const RigidMotion& body = c.body;
+  const double t_s = c.t_s, ramp = c.ramp;
+  const WaveKinematicsCache* cache = c.cache;
+  const WaveField* field = c.field;
+  const Vec3& w_b = body.omega_rads;
+  const std::size_t ns = strips_.size();
+  Vec3 f_drag = ml.drag.force_N, m_drag = ml.drag.moment_Nm, f_in = ml.inertia.force_N, m_in = ml.inertia.moment_Nm;
   for (int e = 0; e < 2; ++e) {
     const double s = e == 0 ? 0.0 : g.length_m;
     const EndData& ed = m.end[e];

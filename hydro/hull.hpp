@@ -144,6 +144,9 @@ class Hull {
   /// Drag and inertia of the wet strips and ends below `level`; their added mass into `added_mass`.
   void member_flow_loads(const MemberData& m, const MemberGeometry& g, std::size_t im, double level,
                          const EvalContext& c, MemberLoads& ml, Mat6& added_mass) const;
+  /// The member's ends' axial drag, Froude-Krylov pressure and axial added mass, added to `ml`.
+  void end_flow_loads(const MemberData& m, const MemberGeometry& g, std::size_t im, double level, const EvalContext& c,
+                      MemberLoads& ml, Mat6& added_mass) const;
   /// Buoyancy of the member's wet volume below `level` (or the linear hydrostatics).
   Wrench member_buoyancy_in(const MemberData& m, const MemberGeometry& g, double level, const EvalContext& c) const;
   /// A strip's transverse added-mass tensor per unit length at the placed geometry g [kg/m].

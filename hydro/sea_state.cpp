@@ -123,6 +123,86 @@ double spectral_density(const WaveSystem& s, double w) {
   }
 }
 
+namespace {
+
+/// The band [w_lo, w_hi] of spectral system i, checked (default upper cut-off 4 w_p).
+std::pair<double, double> spectral_band(std::size_t i, const WaveSystem& s) {
+  double w_lo = s.omega_min_rads;
+  double w_hi = s.omega_max_rads;
+  if (!(w_lo >= 0.0) || !std::isfinite(w_lo)) {
+    bad(i, "omega_min_rads = " + std::to_string(w_lo) + " rad/s, expected a finite value >= 0");
+  }
+  if (!(w_hi >= 0.0) || !std::isfinite(w_hi)) {
+    bad(i, "omega_max_rads = " + std::to_string(w_hi) + " rad/s, expected a finite value >= 0");
+  }
+  if (s.kind == WaveKind::white_noise) {
+    if (!(w_hi > w_lo)) {
+      bad(i, "white noise needs omega_max_rads > omega_min_rads, got [" + std::to_string(w_lo) + ", " +
+                 std::to_string(w_hi) + "] rad/s");
+    }
+  } else {
+    if (!(s.period_s > 0.0) || !std::isfinite(s.period_s)) {
+      bad(i, "period_s = " + std::to_string(s.period_s) + " s, expected a finite value > 0");
+    }
+    // Default upper cut-off 4 w_p: it leaves out 5/1024 = 0.49 % of m0 of a Pierson-Moskowitz sea
+    // (closed form of the tail, Hs^2/16 (1 - exp(-5/4 (1/4)^4))), less of a peaked JONSWAP.
+    if (w_hi == 0.0) w_hi = 4.0 * peak_omega(s);
+    if (!(w_hi > w_lo)) {
+      bad(i, "omega_max_rads = " + std::to_string(w_hi) + " rad/s must exceed omega_min_rads = " +
+                 std::to_string(w_lo) + " rad/s");
+    }
+  }
+  return {w_lo, w_hi};
+}
+
+/// A spectral system's components on the grid n dw within its band, each direction bin's share of
+/// it; one phase per (frequency, direction) drawn from `rng` in this order.
+void add_spectral_components(std::size_t i, const WaveSystem& s, double w_lo, double w_hi,
+                             const std::vector<DirectionBin>& dirs, double dw, double h, double g, std::mt19937_64& rng,
+                             std::vector<WaveComponent>& out) {
+  const bool spread = s.spreading.kind != SpreadingKind::none;
+  const long n_lo = std::max(1L, static_cast<long>(std::ceil(w_lo / dw - 1e-9)));
+  const long n_hi = static_cast<long>(std::floor(w_hi / dw + 1e-9));
+  if (n_hi < n_lo) {
+    bad(i, "no frequency of the grid n * " + std::to_string(dw) + " rad/s lies in the band [" +
+               std::to_string(w_lo) + ", " + std::to_string(w_hi) + "] rad/s; increase repeat_period_s");
+  }
+  double gamma = s.gamma;
+  if (s.kind == WaveKind::jonswap && gamma == 0.0) gamma = jonswap_default_gamma(s.height_m, s.period_s);
+  // White noise: S constant with sum over the discrete components a^2/2 = Hs^2/16 exactly.
+  const double s_white = s.height_m * s.height_m / 16.0 / (static_cast<double>(n_hi - n_lo + 1) * dw);
+
+  for (long n = n_lo; n <= n_hi; ++n) {
+    const double w = static_cast<double>(n) * dw;
+    double sw = 0.0;
+    switch (s.kind) {
+      case WaveKind::jonswap: sw = jonswap(w, s.height_m, s.period_s, gamma); break;
+      case WaveKind::pierson_moskowitz: sw = pierson_moskowitz(w, s.height_m, s.period_s); break;
+      case WaveKind::ittc: sw = ittc_two_parameter(w, s.height_m, s.period_s); break;
+      case WaveKind::white_noise: sw = s_white; break;
+      default: break;
+    }
+    WaveComponent c;
+    c.omega_rads = w;
+    c.wavenumber_radm = wavenumber(w, h, g);
+    if (!spread) {
+      c.amplitude_m = std::sqrt(2.0 * sw * dw);
+      c.phase_rad = draw_phase(rng);  // drawn for every grid frequency, even where S ~ 0
+      c.direction_rad = s.direction_rad;
+      if (c.amplitude_m > 0.0) out.push_back(c);  // S underflows to 0 far below the peak
+      continue;
+    }
+    for (const DirectionBin& b : dirs) {  // one phase per (frequency, direction), in this order
+      c.amplitude_m = std::sqrt(2.0 * sw * dw * b.weight);
+      c.phase_rad = draw_phase(rng);
+      c.direction_rad = s.direction_rad + b.offset_rad;
+      if (c.amplitude_m > 0.0) out.push_back(c);
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<WaveComponent> discretise(const std::vector<WaveSystem>& systems, const SeaEnvironment& env,
                                       const Discretisation& d) {
   const double h = env.column_m();
@@ -175,31 +255,7 @@ std::vector<WaveComponent> discretise(const std::vector<WaveSystem>& systems, co
     }
 
     // Spectral systems: the band [w_lo, w_hi].
-    double w_lo = s.omega_min_rads;
-    double w_hi = s.omega_max_rads;
-    if (!(w_lo >= 0.0) || !std::isfinite(w_lo)) {
-      bad(i, "omega_min_rads = " + std::to_string(w_lo) + " rad/s, expected a finite value >= 0");
-    }
-    if (!(w_hi >= 0.0) || !std::isfinite(w_hi)) {
-      bad(i, "omega_max_rads = " + std::to_string(w_hi) + " rad/s, expected a finite value >= 0");
-    }
-    if (s.kind == WaveKind::white_noise) {
-      if (!(w_hi > w_lo)) {
-        bad(i, "white noise needs omega_max_rads > omega_min_rads, got [" + std::to_string(w_lo) + ", " +
-                   std::to_string(w_hi) + "] rad/s");
-      }
-    } else {
-      if (!(s.period_s > 0.0) || !std::isfinite(s.period_s)) {
-        bad(i, "period_s = " + std::to_string(s.period_s) + " s, expected a finite value > 0");
-      }
-      // Default upper cut-off 4 w_p: it leaves out 5/1024 = 0.49 % of m0 of a Pierson-Moskowitz sea
-      // (closed form of the tail, Hs^2/16 (1 - exp(-5/4 (1/4)^4))), less of a peaked JONSWAP.
-      if (w_hi == 0.0) w_hi = 4.0 * peak_omega(s);
-      if (!(w_hi > w_lo)) {
-        bad(i, "omega_max_rads = " + std::to_string(w_hi) + " rad/s must exceed omega_min_rads = " +
-                   std::to_string(w_lo) + " rad/s");
-      }
-    }
+    const auto [w_lo, w_hi] = spectral_band(i, s);
     // Direction bins (none: one bin at theta0 with weight 1, the unidirectional sea).
     std::vector<DirectionBin> dirs;
     try {
@@ -207,47 +263,9 @@ std::vector<WaveComponent> discretise(const std::vector<WaveSystem>& systems, co
     } catch (const InputError& e) {
       bad(i, e.what());
     }
-    const bool spread = s.spreading.kind != SpreadingKind::none;
     if (s.height_m == 0.0) continue;
 
-    const long n_lo = std::max(1L, static_cast<long>(std::ceil(w_lo / dw - 1e-9)));
-    const long n_hi = static_cast<long>(std::floor(w_hi / dw + 1e-9));
-    if (n_hi < n_lo) {
-      bad(i, "no frequency of the grid n * " + std::to_string(dw) + " rad/s lies in the band [" +
-                 std::to_string(w_lo) + ", " + std::to_string(w_hi) + "] rad/s; increase repeat_period_s");
-    }
-    double gamma = s.gamma;
-    if (s.kind == WaveKind::jonswap && gamma == 0.0) gamma = jonswap_default_gamma(s.height_m, s.period_s);
-    // White noise: S constant with sum over the discrete components a^2/2 = Hs^2/16 exactly.
-    const double s_white = s.height_m * s.height_m / 16.0 / (static_cast<double>(n_hi - n_lo + 1) * dw);
-
-    for (long n = n_lo; n <= n_hi; ++n) {
-      const double w = static_cast<double>(n) * dw;
-      double sw = 0.0;
-      switch (s.kind) {
-        case WaveKind::jonswap: sw = jonswap(w, s.height_m, s.period_s, gamma); break;
-        case WaveKind::pierson_moskowitz: sw = pierson_moskowitz(w, s.height_m, s.period_s); break;
-        case WaveKind::ittc: sw = ittc_two_parameter(w, s.height_m, s.period_s); break;
-        case WaveKind::white_noise: sw = s_white; break;
-        default: break;
-      }
-      WaveComponent c;
-      c.omega_rads = w;
-      c.wavenumber_radm = wavenumber(w, h, g);
-      if (!spread) {
-        c.amplitude_m = std::sqrt(2.0 * sw * dw);
-        c.phase_rad = draw_phase(rng);  // drawn for every grid frequency, even where S ~ 0
-        c.direction_rad = s.direction_rad;
-        if (c.amplitude_m > 0.0) out.push_back(c);  // S underflows to 0 far below the peak
-        continue;
-      }
-      for (const DirectionBin& b : dirs) {  // one phase per (frequency, direction), in this order
-        c.amplitude_m = std::sqrt(2.0 * sw * dw * b.weight);
-        c.phase_rad = draw_phase(rng);
-        c.direction_rad = s.direction_rad + b.offset_rad;
-        if (c.amplitude_m > 0.0) out.push_back(c);
-      }
-    }
+    add_spectral_components(i, s, w_lo, w_hi, dirs, dw, h, g, rng, out);
   }
   return out;
 }

@@ -46,6 +46,75 @@ std::vector<double> ElastoDynBlade::adjusted_edge_stiffness_Nm2() const {
   return scaled(edge_stiffness_Nm2, adj_edge_stiffness);
 }
 
+namespace {
+
+/// The table's columns by name from its header row (ElastoDyn files differ: the NREL 5 MW file has
+/// BlFract StrcTwst BMassDen FlpStff EdgStff, the DTU 10 MW file BlFract PitchAxis StrcTwst BMassDen
+/// FlpStff EdgStff GJStff ...); without a recognisable header row, the first five columns in that order.
+void table_columns(const std::vector<std::string>& lines, std::size_t table, const std::string& path, ErrorList& errs,
+                   std::size_t (&col)[5]) {
+  const char* names[5] = {"BlFract", "StrcTwst", "BMassDen", "FlpStff", "EdgStff"};
+  if (table + 1 < lines.size()) {
+    const auto head = tokens(lines[table + 1]);
+    int found = 0;
+    std::size_t idx[5] = {0, 0, 0, 0, 0};
+    for (int c = 0; c < 5; ++c)
+      for (std::size_t k = 0; k < head.size(); ++k)
+        if (head[k] == names[c]) {
+          idx[c] = k;
+          ++found;
+          break;
+        }
+    if (found == 5) {
+      for (int c = 0; c < 5; ++c) col[c] = idx[c];
+    } else if (found > 0) {
+      errs.add(path + ":" + std::to_string(table + 2) + ": the header row names only some of BlFract StrcTwst BMassDen FlpStff EdgStff: '" +
+               lines[table + 1] + "'");
+      errs.throw_if_any();
+    }
+  }
+}
+
+/// The modal parameters, before and after the table (the mode shapes follow it); the missing ones
+/// listed in b.missing_modal.
+void read_modal_parameters(const std::vector<std::string>& lines, std::size_t table, int rows, const std::string& path,
+                           ErrorList& errs, ElastoDynBlade& b) {
+  std::map<std::string, double> modal;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i > table && i < table + 3 + static_cast<std::size_t>(std::max(rows, 0))) continue;  // the table
+    const auto t = tokens(lines[i]);
+    if (t.size() < 2) continue;
+    const std::string k = modal_key(t[1]);
+    if (k.empty()) continue;
+    double v = 0.0;
+    if (!parse_double(t[0], v))
+      errs.add(path + ":" + std::to_string(i + 1) + ": " + t[1] + ": '" + t[0] + "' is not a number");
+    else
+      modal[k] = v;
+  }
+  auto take = [&](const std::string& key, double& out) {
+    const auto it = modal.find(key);
+    if (it == modal.end())
+      b.missing_modal.push_back(key);
+    else
+      out = it->second;
+  };
+  take("BldFlDmp1", b.flap_damping_pct[0]);
+  take("BldFlDmp2", b.flap_damping_pct[1]);
+  take("BldEdDmp1", b.edge_damping_pct);
+  take("FlStTunr1", b.flap_stiffness_tuner[0]);
+  take("FlStTunr2", b.flap_stiffness_tuner[1]);
+  take("AdjFlSt", b.adj_flap_stiffness);
+  take("AdjEdSt", b.adj_edge_stiffness);
+  for (int p = 2; p <= 6; ++p) {
+    take("BldFl1Sh" + std::to_string(p), b.flap1_shape[static_cast<std::size_t>(p - 2)]);
+    take("BldFl2Sh" + std::to_string(p), b.flap2_shape[static_cast<std::size_t>(p - 2)]);
+    take("BldEdgSh" + std::to_string(p), b.edge1_shape[static_cast<std::size_t>(p - 2)]);
+  }
+}
+
+}  // namespace
+
 ElastoDynBlade read_elastodyn_blade(const std::string& path) {
   const std::vector<std::string> lines = openfast_text::read_lines(path, "ElastoDyn blade file");
   ErrorList errs;
@@ -82,30 +151,8 @@ ElastoDynBlade read_elastodyn_blade(const std::string& path) {
   if (table == lines.size()) errs.add(path + ": no DISTRIBUTED BLADE PROPERTIES table");
   errs.throw_if_any();
 
-  // Columns by name from the header row (ElastoDyn files differ: the NREL 5 MW file has BlFract StrcTwst
-  // BMassDen FlpStff EdgStff, the DTU 10 MW file BlFract PitchAxis StrcTwst BMassDen FlpStff EdgStff GJStff ...);
-  // without a recognisable header row, the first five columns in that order.
-  const char* names[5] = {"BlFract", "StrcTwst", "BMassDen", "FlpStff", "EdgStff"};
   std::size_t col[5] = {0, 1, 2, 3, 4};
-  if (table + 1 < lines.size()) {
-    const auto head = tokens(lines[table + 1]);
-    int found = 0;
-    std::size_t idx[5] = {0, 0, 0, 0, 0};
-    for (int c = 0; c < 5; ++c)
-      for (std::size_t k = 0; k < head.size(); ++k)
-        if (head[k] == names[c]) {
-          idx[c] = k;
-          ++found;
-          break;
-        }
-    if (found == 5) {
-      for (int c = 0; c < 5; ++c) col[c] = idx[c];
-    } else if (found > 0) {
-      errs.add(at(table + 1) + "the header row names only some of BlFract StrcTwst BMassDen FlpStff EdgStff: '" +
-               lines[table + 1] + "'");
-      errs.throw_if_any();
-    }
-  }
+  table_columns(lines, table, path, errs, col);
   std::size_t n_needed = 0;
   for (std::size_t c : col) n_needed = std::max(n_needed, c + 1);
 
@@ -138,39 +185,7 @@ ElastoDynBlade read_elastodyn_blade(const std::string& path) {
   if (errs.empty() && (b.span_fraction.front() != 0.0 || b.span_fraction.back() != 1.0))
     errs.add(path + ": BlFract must run from 0 to 1 (ElastoDyn's requirement)");
 
-  // The modal parameters, before and after the table (the mode shapes follow it).
-  std::map<std::string, double> modal;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (i > table && i < table + 3 + static_cast<std::size_t>(std::max(rows, 0))) continue;  // the table
-    const auto t = tokens(lines[i]);
-    if (t.size() < 2) continue;
-    const std::string k = modal_key(t[1]);
-    if (k.empty()) continue;
-    double v = 0.0;
-    if (!parse_double(t[0], v))
-      errs.add(at(i) + t[1] + ": '" + t[0] + "' is not a number");
-    else
-      modal[k] = v;
-  }
-  auto take = [&](const std::string& key, double& out) {
-    const auto it = modal.find(key);
-    if (it == modal.end())
-      b.missing_modal.push_back(key);
-    else
-      out = it->second;
-  };
-  take("BldFlDmp1", b.flap_damping_pct[0]);
-  take("BldFlDmp2", b.flap_damping_pct[1]);
-  take("BldEdDmp1", b.edge_damping_pct);
-  take("FlStTunr1", b.flap_stiffness_tuner[0]);
-  take("FlStTunr2", b.flap_stiffness_tuner[1]);
-  take("AdjFlSt", b.adj_flap_stiffness);
-  take("AdjEdSt", b.adj_edge_stiffness);
-  for (int p = 2; p <= 6; ++p) {
-    take("BldFl1Sh" + std::to_string(p), b.flap1_shape[static_cast<std::size_t>(p - 2)]);
-    take("BldFl2Sh" + std::to_string(p), b.flap2_shape[static_cast<std::size_t>(p - 2)]);
-    take("BldEdgSh" + std::to_string(p), b.edge1_shape[static_cast<std::size_t>(p - 2)]);
-  }
+  read_modal_parameters(lines, table, rows, path, errs, b);
   errs.throw_if_any();
   return b;
 }

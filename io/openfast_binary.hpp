@@ -66,7 +66,18 @@ class OpenFastBinaryWriter final : public TimeSeriesWriter {
   int file_id() const { return file_id_; }
 
  private:
-  void write_file();
+  /// What the file is: its FileID, name width and time grid; each channel's int16 scale and offset.
+  struct Layout {
+    OutbFileId id = OutbFileId::without_time;
+    std::size_t width = 10;
+    double t0 = 0.0, dt = 0.0, t_scl = 1.0, t_off = 0.0;
+    bool compressed = true, with_time = false;
+    std::vector<float> scl, off;
+  };
+  void write_file();  ///< the whole file from the rows so far (the header depends on every row)
+  Layout layout();    ///< FileID, width, time grid (and their notes)
+  void scale(Layout& l);  ///< the int16 scales and offsets (and the time's int32 ones)
+  std::vector<unsigned char> header(const Layout& l) const;
   void fail(const std::string& why);
 
   std::FILE* f_ = nullptr;

@@ -96,47 +96,97 @@ void OpenFastBinaryWriter::close() {
   if (std::fclose(f) != 0) throw OutputError("cannot write " + path_ + ": " + os_error());
 }
 
-void OpenFastBinaryWriter::write_file() {
-  const std::size_t nc = channels_.size() - 1, nt = times_.size();
-  notes_.clear();
-  // The layout: the names' width, then the time grid.
-  std::size_t width = 10;
+namespace {
+
+/// A channel's int16 scaling, as WrBinFAST: its range [lo, hi] to 65535 steps, float32 scale and
+/// offset. `constant` when the range or the values are beyond float32's (written as a constant).
+struct Int16Scale {
+  float scl = 1.0f, off = 0.0f;
+  bool constant = false;
+};
+
+Int16Scale int16_scale(double lo, double hi) {
+  Int16Scale s;
+  s.scl = hi == lo ? kIntRng / std::sqrt(FLT_EPSILON) : kIntRng / static_cast<float>(hi - lo);
+  s.off = kIntMin - s.scl * static_cast<float>(lo);
+  if (hi > lo && std::isfinite(s.off)) {
+    // A channel far from zero against its range (a mooring tension of 1e6 N varying by 1e3 N):
+    // the float32 offset's rounding can put its ends outside the 16 bits, where they would be
+    // clipped. Then the scale is narrowed by that rounding, so that every value fits.
+    const auto p = [&](double x) { return static_cast<double>(s.scl) * x + static_cast<double>(s.off); };
+    if (p(hi) > kIntMax + 0.5 || p(lo) < kIntMin - 0.5) {
+      const float a = std::abs(s.off);
+      const double margin = static_cast<double>(std::nextafter(a, static_cast<float>(INFINITY)) - a) + 1.0;  // float32 steps
+      if (2.0 * margin < kIntRng) {
+        s.scl = static_cast<float>((kIntRng - 2.0 * margin) / (hi - lo));
+        s.off = static_cast<float>(kIntMin + margin - static_cast<double>(s.scl) * lo);
+      }
+    }
+  }
+  if (!std::isfinite(s.scl) || !std::isfinite(s.off)) {
+    s.scl = kIntRng / std::sqrt(FLT_EPSILON);
+    s.off = std::isfinite(static_cast<float>(lo)) ? kIntMin - s.scl * static_cast<float>(lo) : 0.0f;
+    if (!std::isfinite(s.off)) s.off = 0.0f;
+    s.constant = true;
+  }
+  return s;
+}
+
+/// One value packed with the stored float32 scale and offset (in double, so that the readers'
+/// (p - ColOff) / ColScl is off by at most half a step); NaN as the lowest value.
+std::int16_t pack_int16(double x, float scl, float off) {
+  const double p = std::isnan(x) ? kIntMin : std::clamp(static_cast<double>(scl) * x + static_cast<double>(off),
+                                                         static_cast<double>(kIntMin), static_cast<double>(kIntMax));
+  return static_cast<std::int16_t>(std::lround(p));
+}
+
+}  // namespace
+
+OpenFastBinaryWriter::Layout OpenFastBinaryWriter::layout() {
+  Layout l;
+  const std::size_t nt = times_.size();
+  // The names' width (FileID 4 beyond OpenFAST's 10 characters).
   std::string longest;
   for (const auto& c : channels_) {
     const std::size_t w = std::max(c.name.size(), c.unit.size() + 2);
-    if (w > width) {
-      width = w;
+    if (w > l.width) {
+      l.width = w;
       longest = c.name.size() >= c.unit.size() + 2 ? c.name : "(" + c.unit + ")";
     }
   }
-  if (width > 32767) fail("a channel name of " + std::to_string(width) + " characters (at most 32767)");
-  const double t0 = nt ? times_[0] : 0.0;
-  const double dt = nt >= 2 ? times_[1] - times_[0] : 0.0;
-  bool uniform = nt < 2 || dt > 0.0;
+  if (l.width > 32767) fail("a channel name of " + std::to_string(l.width) + " characters (at most 32767)");
+  // The time grid: uniform, or the time stored (FileID 1).
+  l.t0 = nt ? times_[0] : 0.0;
+  l.dt = nt >= 2 ? times_[1] - times_[0] : 0.0;
+  bool uniform = nt < 2 || l.dt > 0.0;
   for (std::size_t i = 2; uniform && i < nt; ++i)
-    uniform = std::abs(times_[i] - (t0 + dt * static_cast<double>(i))) <= 1e-6 * dt;
-  OutbFileId id = compression_ == Compression::lossless ? OutbFileId::no_compress_without_time : OutbFileId::without_time;
-  if (width > 10) {
-    id = OutbFileId::chan_len_in;
+    uniform = std::abs(times_[i] - (l.t0 + l.dt * static_cast<double>(i))) <= 1e-6 * l.dt;
+  l.id = compression_ == Compression::lossless ? OutbFileId::no_compress_without_time : OutbFileId::without_time;
+  if (l.width > 10) {
+    l.id = OutbFileId::chan_len_in;
     notes_.push_back("the channel name or unit '" + longest + "' is longer than OpenFAST's 10 characters: " + path_ +
-                     " is FileID 4 (ChanLen " + std::to_string(width) +
+                     " is FileID 4 (ChanLen " + std::to_string(l.width) +
                      "), OpenFAST's layout for longer names, whose values are int16-compressed (4 to 5 digits); "
                      "outputs.format: text keeps every digit");
   } else if (!uniform) {
-    id = OutbFileId::with_time;
+    l.id = OutbFileId::with_time;
   }
   if (!uniform)
     notes_.push_back(std::string("the rows are not on one time grid (the last at t = ") + format_number(times_.back()) +
                      " s, a run ended between decimated outputs): " + path_ +
-                     (id == OutbFileId::with_time
+                     (l.id == OutbFileId::with_time
                           ? " is FileID 1, the time stored, the values int16-compressed (4 to 5 digits)"
                           : " has no time channel (FileID 4): its last row is read back at the grid's next time"));
-  const bool compressed = id != OutbFileId::no_compress_without_time;
-  const bool with_time = id == OutbFileId::with_time;
+  l.compressed = l.id != OutbFileId::no_compress_without_time;
+  l.with_time = l.id == OutbFileId::with_time;
+  return l;
+}
 
-  // The channels' int16 scaling, as WrBinFAST: the range to 65535 steps, float32 scale and offset.
-  std::vector<float> scl(nc, 1.0f), off(nc, 0.0f);
-  if (compressed)
+void OpenFastBinaryWriter::scale(Layout& l) {
+  const std::size_t nc = channels_.size() - 1, nt = times_.size();
+  l.scl.assign(nc, 1.0f);
+  l.off.assign(nc, 0.0f);
+  if (l.compressed)
     for (std::size_t k = 0; k < nc; ++k) {
       double lo = INFINITY, hi = -INFINITY;
       for (std::size_t i = 0; i < nt; ++i) {
@@ -144,56 +194,51 @@ void OpenFastBinaryWriter::write_file() {
         if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
       }
       if (!(lo <= hi)) lo = hi = 0.0;
-      scl[k] = hi == lo ? kIntRng / std::sqrt(FLT_EPSILON) : kIntRng / static_cast<float>(hi - lo);
-      off[k] = kIntMin - scl[k] * static_cast<float>(lo);
-      if (hi > lo && std::isfinite(off[k])) {
-        // A channel far from zero against its range (a mooring tension of 1e6 N varying by 1e3 N):
-        // the float32 offset's rounding can put its ends outside the 16 bits, where they would be
-        // clipped. Then the scale is narrowed by that rounding, so that every value fits.
-        const auto p = [&](double x) { return static_cast<double>(scl[k]) * x + static_cast<double>(off[k]); };
-        if (p(hi) > kIntMax + 0.5 || p(lo) < kIntMin - 0.5) {
-          const float a = std::abs(off[k]);
-          const double margin = static_cast<double>(std::nextafter(a, static_cast<float>(INFINITY)) - a) + 1.0;  // float32 steps
-          if (2.0 * margin < kIntRng) {
-            scl[k] = static_cast<float>((kIntRng - 2.0 * margin) / (hi - lo));
-            off[k] = static_cast<float>(kIntMin + margin - static_cast<double>(scl[k]) * lo);
-          }
-        }
-      }
-      if (!std::isfinite(scl[k]) || !std::isfinite(off[k])) {  // a range or values beyond float32's
-        scl[k] = kIntRng / std::sqrt(FLT_EPSILON);
-        off[k] = std::isfinite(static_cast<float>(lo)) ? kIntMin - scl[k] * static_cast<float>(lo) : 0.0f;
-        if (!std::isfinite(off[k])) off[k] = 0.0f;
+      const Int16Scale s = int16_scale(lo, hi);
+      l.scl[k] = s.scl;
+      l.off[k] = s.off;
+      if (s.constant)
         notes_.push_back("channel " + channels_[k + 1].name + " (from " + format_number(lo) + " to " + format_number(hi) +
                          ") is beyond the float32 scale and offset of int16 compression: written as a constant");
-      }
     }
   // The time's int32 scaling (FileID 1), as WrBinFAST.
-  double t_scl = 1.0, t_off = 0.0;
-  if (with_time) {
+  if (l.with_time) {
     const auto [lo, hi] = std::minmax_element(times_.begin(), times_.end());
-    t_scl = *hi == *lo ? 1.0 : kInt32Rng / (*hi - *lo);
-    t_off = kInt32Min - t_scl * *lo;
+    l.t_scl = *hi == *lo ? 1.0 : kInt32Rng / (*hi - *lo);
+    l.t_off = kInt32Min - l.t_scl * *lo;
   }
+}
 
+std::vector<unsigned char> OpenFastBinaryWriter::header(const Layout& l) const {
+  const std::size_t nc = channels_.size() - 1, nt = times_.size();
   ByteSink h;
-  h.put(static_cast<std::int16_t>(id));
-  if (id == OutbFileId::chan_len_in) h.put(static_cast<std::int16_t>(width));
+  h.put(static_cast<std::int16_t>(l.id));
+  if (l.id == OutbFileId::chan_len_in) h.put(static_cast<std::int16_t>(l.width));
   h.put(static_cast<std::int32_t>(nc));
   h.put(static_cast<std::int32_t>(nt));
-  h.put(with_time ? t_scl : t0);
-  h.put(with_time ? t_off : dt);
-  if (compressed) {
-    for (float s : scl) h.put(s);
-    for (float o : off) h.put(o);
+  h.put(l.with_time ? l.t_scl : l.t0);
+  h.put(l.with_time ? l.t_off : l.dt);
+  if (l.compressed) {
+    for (float s : l.scl) h.put(s);
+    for (float o : l.off) h.put(o);
   }
   h.put(static_cast<std::int32_t>(description_.size()));
   h.text(description_, description_.size());
-  for (const auto& c : channels_) h.text(c.name, width);
-  for (const auto& c : channels_) h.text("(" + c.unit + ")", width);
-  if (with_time)
+  for (const auto& c : channels_) h.text(c.name, l.width);
+  for (const auto& c : channels_) h.text("(" + c.unit + ")", l.width);
+  if (l.with_time)
     for (double t : times_)
-      h.put(static_cast<std::int32_t>(std::llround(std::clamp(t_scl * t + t_off, kInt32Min, kInt32Max))));
+      h.put(static_cast<std::int32_t>(std::llround(std::clamp(l.t_scl * t + l.t_off, kInt32Min, kInt32Max))));
+  return std::move(h.bytes);
+}
+
+void OpenFastBinaryWriter::write_file() {
+  const std::size_t nc = channels_.size() - 1, nt = times_.size();
+  notes_.clear();
+  Layout l = layout();
+  scale(l);
+  ByteSink h;
+  h.bytes = header(l);
 
   errno = 0;
   if (rows_written_ != static_cast<std::size_t>(-1) && std::fseek(f_, 0, SEEK_SET) != 0) fail(os_error());
@@ -209,15 +254,8 @@ void OpenFastBinaryWriter::write_file() {
   for (std::size_t i = 0; i < nt; ++i) {
     for (std::size_t k = 0; k < nc; ++k) {
       const double x = values_[i * nc + k];
-      if (!compressed) {
-        d.put(x);
-      } else {
-        // Packed with the stored float32 scale and offset (in double, so that the readers'
-        // (p - ColOff) / ColScl is off by at most half a step); NaN as the lowest value.
-        const double p = std::isnan(x) ? kIntMin : std::clamp(static_cast<double>(scl[k]) * x + static_cast<double>(off[k]),
-                                                               static_cast<double>(kIntMin), static_cast<double>(kIntMax));
-        d.put(static_cast<std::int16_t>(std::lround(p)));
-      }
+      if (l.compressed) d.put(pack_int16(x, l.scl[k], l.off[k]));
+      else d.put(x);
     }
     if (d.bytes.size() >= (1u << 16)) write(d);
   }
@@ -229,7 +267,7 @@ void OpenFastBinaryWriter::write_file() {
   if (end >= 0 && rows_written_ != static_cast<std::size_t>(-1) && static_cast<std::size_t>(end) == total)
     if (::ftruncate(::fileno(f_), static_cast<off_t>(total)) != 0 && errno != EINVAL) fail(os_error());
   rows_written_ = nt;
-  file_id_ = static_cast<int>(id);
+  file_id_ = static_cast<int>(l.id);
 }
 
 }  // namespace fowt::io

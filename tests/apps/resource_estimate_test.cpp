@@ -60,3 +60,28 @@ TEST(ResourceEstimate, CheckSaysTheCostAndWarnsOfAHugeSea) {
   EXPECT_NE(log.find("wave components: the kinematics set-up grows"), std::string::npos) << log;
   fs::remove_all(d);
 }
+
+// A binary output is written whole at the end, its rows held in memory until then: float64 per value
+// (io/openfast_binary_write.cpp). t_end 1e8 s at dt 0.05 s, every second step: 1e9 rows of 20
+// channels, 8 bytes each = 1.6e11 bytes (160 GB), past any machine this suite runs on (the test
+// reads the machine's memory and skips on one with more).
+TEST(ResourceEstimate, ABinaryOutputPastTheMachinesMemoryIsRefusedBeforeTheRun) {
+  const double ram = fowt::analysis::physical_memory_bytes();
+  if (!(ram > 0.0) || ram > 1.0e11) GTEST_SKIP() << "physical memory " << ram << " bytes";
+  const fowt::io::LoadedCase c = fowt::io::load_case(kCase, {"simulation.t_end=1e8", "outputs.format=binary"});
+  const fowt::analysis::RunEstimate e = fowt::analysis::estimate_run(c.system, c.system.out.channels.size());
+  EXPECT_DOUBLE_EQ(e.memory_bytes, (1e9 + 1.0) * 20 * 8.0);
+  // The text .out of the same run holds nothing: rows are written as they come.
+  const fowt::io::LoadedCase t = fowt::io::load_case(kCase, {"simulation.t_end=1e8"});
+  EXPECT_EQ(fowt::analysis::estimate_run(t.system, t.system.out.channels.size()).memory_bytes, 0.0);
+  const fs::path d = fresh_temp_dir("fowt_estimate_memory");
+  fs::create_directories(d);
+  const int rc = run_cli("run " + kCase + " -q -o " + d.string() + " --set simulation.t_end=1e8 --set outputs.format=binary", "",
+                         (d / "log").string());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  const std::string log = slurp(d / "log");
+  EXPECT_NE(log.find("the run would need about 160 GB of memory"), std::string::npos) << log;
+  EXPECT_NE(log.find("outputs.format: text writes the rows as they come"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(d / "irregular_jonswap.outb"));
+  fs::remove_all(d);
+}
