@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <sstream>
 
 #include "aero/wind_definition.hpp"
 #include "control/controller_definition.hpp"
@@ -77,6 +78,19 @@ std::unique_ptr<PotentialFlowModule> potential_flow_module(const SystemDefinitio
   return std::make_unique<PotentialFlowModule>(std::move(pf), def.sea, std::move(exc), def.sim.dt_s);
 }
 
+/// The flexible tower; what only the model can check (stations, stiffness, mesh, mode count) said
+/// as errors of the case's `tower` key, each line of the message.
+structure::FlexibleTower tower_model(const structure::FlexibleTowerInput& in) {
+  try {
+    return structure::FlexibleTower::create(in);
+  } catch (const InputError& e) {
+    std::istringstream lines(e.what());
+    std::string out;
+    for (std::string l; std::getline(lines, l);) out += (out.empty() ? "tower: " : "\ntower: ") + l;
+    throw InputError(out);
+  }
+}
+
 struct MakeMooring {
   const SystemDefinition& def;
   const std::shared_ptr<const hydro::WaveField>& waves;
@@ -128,7 +142,7 @@ System build_system(const SystemDefinition& def, const BuildOptions& options) {
   std::vector<structure::RigidMass> masses = def.masses;
   std::shared_ptr<const TowerCoupling> tower;
   if (def.tower) {
-    tower = std::make_shared<const TowerCoupling>(structure::FlexibleTower::create(*def.tower), def.sea.gravity_ms2);
+    tower = std::make_shared<const TowerCoupling>(tower_model(*def.tower), def.sea.gravity_ms2);
     for (const auto& m : tower->tower().rigid_masses()) masses.push_back(m);
   }
   structure::RigidBody body(structure::MassProperties::combine(masses), def.sea.gravity_ms2);

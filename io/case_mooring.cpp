@@ -4,8 +4,8 @@
 
 #include "core/rotation.hpp"
 #include "io/case_sections.hpp"
-#include "coupling/assembly.hpp"
-#include "mooring/quasi_static_mooring.hpp"
+#include "coupling/system_definition.hpp"
+#include "mooring/mooring_definition.hpp"
 
 namespace fowt::io {
 
@@ -142,32 +142,18 @@ std::map<std::string, mooring::LineType> read_line_types(const Node& n) {
   return types;
 }
 
-/// Checks a line's anchor against the seabed and its fairlead, and whether it reaches its anchor
-/// (length against the anchor-fairlead distance at the initial pose): that shows only once its
-/// catenary is solved, so solve it here, alone, for a message that carries the line's file and
-/// line number (validate_models then builds the whole system once, case_validation.cpp).
+/// Checks a line's anchor against the seabed and its fairlead. Whether it reaches its anchor shows
+/// only once its catenary is solved: that is the mooring builder's (coupling/assembly.cpp), whose
+/// message names the line by its key path ("mooring.lines[2] (line3): ... cannot reach its anchor"),
+/// which io::located_error turns into the line's FILE:LINE.
 struct LineCheck {
   const coupling::SystemDefinition& sys;
-  mooring::MooringEnvironment env;
-  RigidMotion pose0;
-  bool env_ok;
-  bool types_ok;
 
-  void operator()(const Node& at, const std::string& anchor_key, const mooring::MooringLine& line, std::size_t n_errors,
-                  const std::string& label) const {
+  void operator()(const Node& at, const std::string& anchor_key, const mooring::MooringLine& line) const {
     if (line.anchor_m.allFinite() && line.anchor_m.z() < -sys.sea.depth_m - 1e-6)
       at.error_at(anchor_key, "is below the seabed (z = " + std::to_string(-sys.sea.depth_m) + " m)");
     if (line.anchor_m.allFinite() && line.fairlead_body_m.allFinite() && line.anchor_m.z() >= line.fairlead_body_m.z())
       at.error_at(anchor_key, "must be below its fairlead");
-    if (env_ok && types_ok && at.errors()->size() == n_errors && line.anchor_m.allFinite() && line.fairlead_body_m.allFinite()) {
-      try {
-        const mooring::QuasiStaticMooring one({line}, env, pose0);
-      } catch (const InputError& e) {
-        std::string what = e.what();
-        if (what.rfind(line.name + ": ", 0) == 0) what.erase(0, line.name.size() + 2);
-        at.error(label + what);
-      }
-    }
   }
 };
 
@@ -206,7 +192,6 @@ std::vector<Vec3> read_spread_fairleads(const Node& sp, const CaseContext& ctx) 
 /// `spread`: one line per fairlead (the semi's generated ones or a list), anchors on a circle.
 void read_spread(const Node& sp, const LineReader& reader, const LineCheck& check, const CaseContext& ctx,
                  double depth_m, std::vector<mooring::MooringLine>& lines) {
-  const std::size_t n_errors = sp.errors()->size();
   sp.allow_only({"fairleads", "anchor_radius", "anchor_z", "headings_deg", "type", "length", "segments",
                  "connections", "seabed_friction", "breaking_strength", "name"});
   const std::vector<Vec3> fairleads = read_spread_fairleads(sp, ctx);
@@ -236,14 +221,13 @@ void read_spread(const Node& sp, const LineReader& reader, const LineCheck& chec
     line.anchor_m = Vec3(radius * std::cos(h), radius * std::sin(h), anchor_z);
     for (int c = 0; c < 2; ++c)
       if (std::abs(line.anchor_m(c)) < 1e-9 * radius) line.anchor_m(c) = 0.0;  // cos 90 deg = 6e-17
-    check(sp, sp.has("anchor_z") ? "anchor_z" : "anchor_radius", line, n_errors, "line '" + nm + "': ");
+    check(sp, sp.has("anchor_z") ? "anchor_z" : "anchor_radius", line);
     lines.push_back(line);
   }
 }
 
 /// One entry of `lines`, on its own.
 mooring::MooringLine read_line(const Node& l, const LineReader& reader, const LineCheck& check, const CaseContext& ctx) {
-  const std::size_t n_errors = l.errors()->size();
   l.allow_only({"name", "type", "anchor", "fairlead", "length", "seabed_friction", "segments", "connections",
                 "break_time", "breaking_strength"});
   mooring::MooringLine line;
@@ -270,7 +254,7 @@ mooring::MooringLine read_line(const Node& l, const LineReader& reader, const Li
   } else {
     line.fairlead_body_m = l.vec3("fairlead");
   }
-  check(l, "anchor", line, n_errors, nm.empty() ? "" : "line '" + nm + "': ");
+  check(l, "anchor", line);
   return line;
 }
 
@@ -278,7 +262,6 @@ mooring::MooringLine read_line(const Node& l, const LineReader& reader, const Li
 
 void read_mooring(const Node& n, coupling::SystemDefinition& sys, const CaseContext& ctx) {
   const std::string model = n.choice("model", {"none", "quasi_static", "lumped_mass", "linear"}, "");
-  const mooring::MooringEnvironment env = coupling::mooring_environment(sys);
   if (model == "none") {
     n.allow_only({"model"});
     return;
@@ -291,18 +274,11 @@ void read_mooring(const Node& n, coupling::SystemDefinition& sys, const CaseCont
   const bool dynamic = model == "lumped_mass";
   const mooring::LumpedMassOptions lm = read_lumped_options(n, dynamic);
   const double friction = n.non_negative("seabed_friction", 0.0);
-  const std::size_t n_errors_before_types = n.errors()->size();
   const std::map<std::string, mooring::LineType> types = read_line_types(n);
-  const bool types_ok = n.errors()->size() == n_errors_before_types;
   std::vector<std::string> type_names;
   for (const auto& kv : types) type_names.push_back(kv.first);
-  const Vec6 d_init = sys.sim.initial_displacement;
-  const RigidMotion pose0 = coupling::initial_pose(sys);
-  const bool env_ok = std::isfinite(env.depth_m) && env.depth_m > 0.0 && std::isfinite(env.water_density_kgm3) &&
-                      env.water_density_kgm3 > 0.0 && std::isfinite(env.gravity_ms2) && env.gravity_ms2 > 0.0 &&
-                      d_init.allFinite();
   const LineReader reader{types, type_names, dynamic, friction};
-  const LineCheck check{sys, env, pose0, env_ok, types_ok};
+  const LineCheck check{sys};
   std::vector<mooring::MooringLine> lines;
   if (auto sp = n.optional_child("spread")) read_spread(*sp, reader, check, ctx, sys.sea.depth_m, lines);
   // `lines`: each line on its own (required without `spread`).

@@ -148,15 +148,8 @@ std::optional<structure::RnaInput> read_tower(const Node& n, coupling::SystemDef
     if (t.damping_ratio.empty()) t.damping_ratio = {0.01};
   }
   if (auto r = n.optional_child("rna")) t.beam.tip = read_rna(*r, rna);
-
-  // What only the model can check (stations, stiffness, mesh, mode count): as errors of this key.
-  if (n.errors()->empty()) {
-    try {
-      (void)structure::FlexibleTower::create(t);
-    } catch (const Error& e) {
-      n.error(e.what());
-    }
-  }
+  // What only the model can check (stations, stiffness, mesh, mode count) is the builder's, as
+  // errors of the `tower` key (coupling/assembly.cpp).
   sys.tower = t;
   return rna;
 }

@@ -19,18 +19,17 @@ LumpedMassMooring::LumpedMassMooring(std::vector<MooringLine> lines, const Moori
     if (ln.name.empty()) ln.name = "mooring.lines[" + std::to_string(i) + "]";
     try {
       lines_.emplace_back(ln, env, options, initial_pose, fluid, t0_s);
+      bool heavy = true;  // every segment heavier than water: a quasi-static model exists
+      if (ln.segments.empty()) heavy = ln.type.wet_weight_per_length(env) > 0.0;
+      for (const LineSegment& sg : ln.segments) heavy = heavy && sg.type.wet_weight_per_length(env) > 0.0;
+      if (heavy) {  // its catenary at rest, which must reach the anchor: every line's problem is said
+        MooringLine qs = ln;
+        qs.seabed_friction = 0.0;
+        qs.failure = {};
+        statics_[i].emplace(std::vector<MooringLine>{qs}, env, initial_pose);
+      }
     } catch (const InputError& e) {
       errors.add(e.what());
-      continue;
-    }
-    bool heavy = true;  // every segment heavier than water: a quasi-static model exists
-    if (ln.segments.empty()) heavy = ln.type.wet_weight_per_length(env) > 0.0;
-    for (const LineSegment& sg : ln.segments) heavy = heavy && sg.type.wet_weight_per_length(env) > 0.0;
-    if (heavy) {
-      MooringLine qs = ln;
-      qs.seabed_friction = 0.0;
-      qs.failure = {};
-      statics_[i].emplace(std::vector<MooringLine>{qs}, env, initial_pose);
     }
   }
   errors.throw_if_any();

@@ -442,3 +442,25 @@ TEST_F(BadInput, StabilityAndSweepDesignsLocateTheirBuildsErrors) {
   EXPECT_NE(d1.find("failed: " + where.substr(0, where.find("got 5"))), std::string::npos) << d1;
   EXPECT_NE(d2.find("ok"), std::string::npos) << d2;
 }
+
+// A line that cannot reach its anchor shows only when its catenary is solved: by the mooring's
+// builder, not the reader (issue #20: io builds nothing). Every such line is said at once, at its own
+// line of the case, for the lumped-mass lines too (their catenary at rest is their start).
+TEST_F(BadInput, EveryLineThatCannotReachIsSaidAtItsLine) {
+  TempDir dir("EveryLineThatCannotReachIsSaidAtItsLine");
+  for (const std::string model : {"quasi_static", "lumped_mass"}) {
+    const std::string text = apply(baseline(), {{"model: quasi_static", "model: " + model},
+                                                {"fairlead: [5, 0, -14], length: 420", "fairlead: [5, 0, -14], length: 300"},
+                                                {"fairlead: [-2.5, 4.33, -14], length: 420", "fairlead: [-2.5, 4.33, -14], length: 310"}});
+    const std::string path = dir.write(model + ".yaml", text);
+    const CliResult r = run_cli(path, dir.path() / "out", dir.path() / (model + ".txt"));
+    EXPECT_EQ(r.status, 2) << model;
+    // The fairlead-anchor distance is about 404 m (baseline): 300 m and 310 m of chain fall short.
+    for (const auto& [at, name] : std::vector<std::pair<std::string, std::string>>{{"length: 300", "mooring.lines[0] (line1)"},
+                                                                                    {"length: 310", "mooring.lines[1] (line2)"}}) {
+      const std::string where = path + ":" + std::to_string(line_of(text, at)) + ": " + name + ": the line";
+      EXPECT_NE(r.err.find(where), std::string::npos) << model << ": expected '" << where << "' in:\n" << r.err;
+    }
+    EXPECT_NE(r.err.find("cannot reach its anchor"), std::string::npos) << r.err;
+  }
+}
