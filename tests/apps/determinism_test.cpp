@@ -120,6 +120,23 @@ TEST(Determinism, SweepFilesDoNotDependOnTheOrderOfCompletion) {
   EXPECT_EQ(names_a, names_b);
   for (const auto& [n, bytes] : fa)
     if (fb.count(n)) EXPECT_EQ(bytes, fb.at(n)) << n;
+  // A forced order: two ranks sharing the folder, one after the other, the second first (design i
+  // is rank i mod 2's: d0002, d0004, d0006 complete before d0001, d0003, d0005); whichever rank
+  // finds every design's files writes the summary. (Release only: under the sanitizers it repeats
+  // the runs above, 10 s a sweep.)
+  if (!std::getenv("FOWT_SANITIZED")) {
+    const fs::path c = fresh_temp_dir("fowt_determinism_sw3_");
+    ASSERT_EQ(run("sweep " + (s / "study.yaml").string() + " -o " + c.string(), "OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=1"), 0);
+    EXPECT_FALSE(fs::exists(c / "summary.csv"));
+    ASSERT_EQ(run("sweep " + (s / "study.yaml").string() + " -o " + c.string(), "OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=0"), 0);
+    const auto fc = files_under(c);
+    std::vector<std::string> names_c;
+    for (const auto& [n, _] : fc) names_c.push_back(n);
+    EXPECT_EQ(names_a, names_c);
+    for (const auto& [n, bytes] : fa)
+      if (fc.count(n)) EXPECT_EQ(bytes, fc.at(n)) << n << " (ranks in reverse order)";
+    fs::remove_all(c);
+  }
   fs::remove_all(a);
   fs::remove_all(b);
   fs::remove_all(s);
