@@ -145,13 +145,7 @@ void write_summary(std::ostream& sum, const RunArgs& a, const io::LoadedCase& c,
 }
 
 /// A small text file written whole under a temporary name, then renamed (io/output_file.hpp).
-void write_whole(const std::string& path, const std::function<void(std::ostream&)>& body) {
-  io::StagedOutput staged(path, "run");
-  std::ofstream f = io::open_output(staged.write_path(), "run");
-  body(f);
-  io::close_output(f, path);
-  staged.commit();
-}
+void write_whole(const std::string& path, const std::function<void(std::ostream&)>& body) { io::write_staged(path, body, "run"); }
 
 void print_warnings(const io::LoadedCase& c) {
   for (const std::string& w : c.warnings) std::fprintf(stderr, "fowtsim: warning: %s\n", w.c_str());

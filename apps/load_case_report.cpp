@@ -67,15 +67,7 @@ std::vector<std::pair<std::string, std::string>> find_metrics(const SweepSummary
 }
 
 void write_whole(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream f = io::open_output(tmp.string(), "sweep");
-    f << text;
-    io::close_output(f, p.string());
-  }
-  std::error_code ec;
-  fs::rename(tmp, p, ec);
-  if (ec) throw OutputError("cannot write " + p.string() + ": " + ec.message());
+  io::write_staged(p.string(), [&](std::ostream& f) { f << text; }, "sweep");
 }
 
 const LoadCaseDlc* dlc_info(const StudyDefinition& st, const std::string& id) {

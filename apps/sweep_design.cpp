@@ -35,22 +35,18 @@ std::string result_number(double v) {
 }
 
 void write_result(const fs::path& p, const std::string& key, const StageResult& r) {
-  const fs::path tmp = p.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream f = io::open_output(tmp.string(), "sweep");
+  io::write_staged(p.string(), [&](std::ostream& f) {  // atomic: an interrupted sweep leaves whole files only
     f << "# key " << key << "\nstatus";
     for (const auto& m : r.metrics) f << ',' << m.first;
     f << '\n' << io::csv_field(r.status);
     for (const auto& m : r.metrics) f << ',' << result_number(m.second);
     f << '\n';
-    io::close_output(f, p.string());
-  }
-  std::error_code ec;
-  fs::rename(tmp, p, ec);  // atomic: an interrupted sweep leaves whole files only
-  if (ec) throw OutputError("cannot write " + p.string() + ": " + ec.message());
+  }, "sweep");
 }
 
 bool read_result(const fs::path& p, const std::string& key, StageResult& r) {
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) return false;  // a device in its place (/dev/zero) would read without end
   std::ifstream f(p);
   if (!f) return false;
   std::string l1, l2, l3;
@@ -277,9 +273,11 @@ bool collect_summary(const StudyDefinition& st, const fs::path& dir, SweepSummar
   for (std::size_t i = 0; i < nd; ++i)
     for (std::size_t s = 0; s < stages.size(); ++s) {
       const fs::path p = dir / (design_id(i) + "_" + stages[s] + ".csv");
-      std::ifstream f(p);
+      std::error_code ec;
+      std::ifstream f;
+      if (fs::is_regular_file(p, ec)) f.open(p);  // not a device in its place (/dev/zero reads without end)
       std::string l1;
-      if (!f || !std::getline(f, l1) || l1.rfind("# key ", 0) != 0 || !read_result(p, l1.substr(6), all[i][s]))
+      if (!f.is_open() || !std::getline(f, l1) || l1.rfind("# key ", 0) != 0 || !read_result(p, l1.substr(6), all[i][s]))
         missing.push_back(p.filename().string());
     }
   if (!missing.empty()) return false;
@@ -298,7 +296,8 @@ DesignFiles design_files(const StudyDefinition& st, const fs::path& dir, std::si
   DesignFiles f;
   for (const std::string& s : study_stages(st)) {
     const std::string name = design_id(i) + "_" + s + ".csv";
-    if (fs::exists(dir / name)) f.push_back({name, file_bytes(dir / name)});
+    std::error_code ec;
+    if (fs::is_regular_file(dir / name, ec)) f.push_back({name, file_bytes(dir / name)});
   }
   return f;
 }
@@ -308,15 +307,7 @@ void put_design_files(const fs::path& dir, const DesignFiles& files) {
     if (name.find('/') != std::string::npos || name.empty()) throw OutputError("sweep: a design file name '" + name + "' from another rank");
     const fs::path p = dir / name;
     if (fs::exists(p) && file_bytes(p) == bytes) continue;
-    const fs::path tmp = p.string() + ".tmp" + std::to_string(::getpid());
-    {
-      std::ofstream f = io::open_output(tmp.string(), "sweep");
-      f << bytes;
-      io::close_output(f, p.string());
-    }
-    std::error_code ec;
-    fs::rename(tmp, p, ec);
-    if (ec) throw OutputError("cannot write " + p.string() + ": " + ec.message());
+    io::write_staged(p.string(), [&](std::ostream& f) { f << bytes; }, "sweep");
   }
 }
 

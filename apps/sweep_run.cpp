@@ -41,10 +41,8 @@ namespace {
 /// OUTPUT/summary.csv, written whole then renamed; returns the count of failed design stages.
 int write_summary_csv(const fs::path& sum, const std::string& study_path, const StudyDefinition& st,
                       const SweepSummary& summary) {
-  const fs::path tmp = sum.parent_path() / ("summary.csv.tmp" + std::to_string(::getpid()));
   int n_failed = 0;
-  {
-    std::ofstream f = io::open_output(tmp.string(), "sweep");
+  io::write_staged(sum.string(), [&](std::ostream& f) {
     f << "# fowtsim sweep " << study_path << " (FNV-1a 64 " << st.text_hash << "), base " << st.base_case << "\n";
     f << "# parameters: ";
     for (std::size_t j = 0; j < st.parameters.size(); ++j) f << (j ? "," : "") << io::csv_field(st.parameters[j].name);
@@ -63,11 +61,7 @@ int write_summary_csv(const fs::path& sum, const std::string& study_path, const 
         for (const auto& c : summary.metrics) f << ',' << (m.count(c) ? result_number(m[c]) : "");
         f << '\n';
       }
-    io::close_output(f, sum.string());
-  }
-  std::error_code ec;
-  fs::rename(tmp, sum, ec);
-  if (ec) throw OutputError("cannot write " + sum.string() + ": " + ec.message());
+  }, "sweep");
   return n_failed;
 }
 

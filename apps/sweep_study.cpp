@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/bounded_input.hpp"
 #include "io/case_file.hpp"
 #include "io/hdf5_table.hpp"
 #include "io/yaml_node.hpp"
@@ -255,11 +256,10 @@ void check_designs_load(const StudyDefinition& s, const std::string& path) {
 StudyDefinition read_study(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the study file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = io::read_bounded(in, path, "study file");
   YAML::Node root;
   try {
-    root = YAML::Load(ss.str());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + io::yaml_message(e));
   }
@@ -271,7 +271,7 @@ StudyDefinition read_study(const std::string& path) {
                   "load_cases", "fatigue", "extremes"});
   StudyDefinition s;
   s.path = path;
-  s.text_hash = io::fnv1a_hex(ss.str());
+  s.text_hash = io::fnv1a_hex(text);
   if (top.integer("fowtsim_sweep", 0) != 1) top.error_at("fowtsim_sweep", "missing or unsupported format version; add `fowtsim_sweep: 1`");
   s.title = top.text("title", "");
   s.base_case = top.relative_to_file(top.text("base"));

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <cstdlib>
 
+#include "io/bounded_input.hpp"
 #include "io/yaml_node.hpp"
 #include "io/case_sections.hpp"
 #include "io/case_overrides.hpp"
@@ -37,9 +38,7 @@ LoadedCase load_text(const std::string& text, const std::string& name, const std
 std::string read_case_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the case file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_bounded(in, path, "case file");
 }
 }  // namespace
 
@@ -132,11 +131,10 @@ class SectionReader {
       top_.error_at(key, "cannot open section file '" + sub.string() + "'");
       return std::nullopt;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
+    const std::string bytes = read_bounded(in, sub.string(), "YAML section file");
     YAML::Node doc;
     try {
-      doc = YAML::Load(ss.str());
+      doc = YAML::Load(bytes);
     } catch (const YAML::Exception& e) {
       errs_.add(sub.string() + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + yaml_message(e));
       return std::nullopt;
@@ -157,7 +155,7 @@ class SectionReader {
     for (const Override& o : ovr_)
       if (o.keys[0] == key && o.keys.size() > 1) apply_override(doc, o, 1);
     keep_.push_back(std::make_shared<const std::string>(sub.string()));
-    out_.content_hash = fnv1a_hex(out_.content_hash + ss.str());
+    out_.content_hash = fnv1a_hex(out_.content_hash + bytes);
     Node n(doc, key, keep_.back(), &errs_, &out_.resolved);
     if (!here.empty()) n.set_key_files(std::move(here));
     return n;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/bounded_input.hpp"
 #include "io/case_overrides.hpp"
 #include "io/yaml_node.hpp"
 
@@ -43,9 +44,7 @@ YAML::Node case_tree(const std::string& text, const std::string& name, const std
                        "tree (copy the section into the case, or set the value in that file)");
     std::ifstream in(sub, std::ios::binary);
     if (!in) throw InputError(name + ": " + o.keys[0] + ": cannot open section file '" + sub.string() + "'");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    YAML::Node doc = parse(ss.str(), sub.string());
+    YAML::Node doc = parse(read_bounded(in, sub.string(), "YAML section file"), sub.string());
     if (file_plus)
       for (const auto& kv : sec)
         if (kv.first.Scalar() != "file") doc[kv.first.Scalar()] = kv.second;

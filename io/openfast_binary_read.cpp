@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "io/bounded_input.hpp"
 #include "io/openfast_binary.hpp"
 
 namespace fowt::io {
@@ -169,7 +170,23 @@ OutTable read_openfast_binary(const std::string& path, int* file_id) {
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not an output file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open");
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The FileID first: a file that is not an .outb (a device such as /dev/zero) is said at once. A
+  // file that is not a regular one (a pipe) is read to a bound.
+  std::vector<unsigned char> bytes(2);
+  in.read(reinterpret_cast<char*>(bytes.data()), 2);
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  if (bytes.size() == 2) {
+    std::int16_t fid = 0;
+    std::memcpy(&fid, bytes.data(), 2);
+    if (std::endian::native == std::endian::big) fid = static_cast<std::int16_t>((fid << 8) | ((fid >> 8) & 0xff));
+    if (fid < 1 || fid > 4) return parse_openfast_binary(path, bytes, file_id);  // its message
+  }
+  if (std::filesystem::is_regular_file(path, ec)) {
+    bytes.insert(bytes.end(), std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } else {
+    const std::string rest = read_bounded(in, path, "OpenFAST binary output", std::size_t{1} << 30);
+    bytes.insert(bytes.end(), rest.begin(), rest.end());
+  }
   if (in.bad()) throw InputError(path + ": cannot read");
   return parse_openfast_binary(path, bytes, file_id);
 }

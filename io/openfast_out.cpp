@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/bounded_input.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/output_file.hpp"
 
@@ -120,7 +121,7 @@ OutTable read_openfast_out(const std::string& path) {
   std::string line;
   int lineno = 0;
   bool have_names = false, have_units = false;
-  while (std::getline(in, line)) {
+  while (bounded_getline(in, line, path)) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (!have_names) {

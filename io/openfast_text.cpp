@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/bounded_input.hpp"
 #include "io/input_files.hpp"
 
 namespace fowt::io::openfast_text {
@@ -38,7 +39,7 @@ std::vector<std::string> read_lines(const std::string& path, const std::string& 
   std::ifstream f(path);
   if (!f) throw InputError(path + ": cannot open the " + what);
   std::vector<std::string> lines;
-  for (std::string l; std::getline(f, l);) {
+  for (std::string l; bounded_getline(f, l, path);) {
     if (!l.empty() && l.back() == '\r') l.pop_back();
     lines.push_back(l);
   }

@@ -92,6 +92,14 @@ StagedOutput::~StagedOutput() {
   if (staged_ && !done_) ::unlink(write_.c_str());
 }
 
+void write_staged(const std::string& path, const std::function<void(std::ostream&)>& body, const std::string& who) {
+  StagedOutput staged(path, who);
+  std::ofstream f = open_output(staged.write_path(), who);
+  body(f);
+  close_output(f, path);
+  staged.commit();
+}
+
 void StagedOutput::commit() {
   if (!staged_ || done_) return;
   errno = 0;

@@ -4,6 +4,8 @@
 /// first), a write or close that fails (a full disk) an OutputError (exit 3); both name the path
 /// and the OS error.
 #include <fstream>
+#include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -52,6 +54,11 @@ class StagedOutput {
   std::string path_, target_, write_;
   bool staged_ = false, done_ = false;
 };
+
+/// A whole file written by `body` under a temporary name and renamed to `path` (StagedOutput): a
+/// reader never sees it half written; InputError if it cannot be created, OutputError naming `path`
+/// and the OS error if a write fails (the temporary file removed).
+void write_staged(const std::string& path, const std::function<void(std::ostream&)>& body, const std::string& who);
 
 /// An exclusive claim on an output name (e.g. DIR/<case>) by a lock file LOCK holding this
 /// process's id, locked with flock(2): a second process asking for it while this one lives gets an

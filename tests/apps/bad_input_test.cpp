@@ -464,3 +464,19 @@ TEST_F(BadInput, EveryLineThatCannotReachIsSaidAtItsLine) {
     EXPECT_NE(r.err.find("cannot reach its anchor"), std::string::npos) << r.err;
   }
 }
+
+// A device in the place of an input (/dev/zero: bytes without end, no newline) is refused, not read
+// until memory runs out (issue #25: never a hang). Each command's reader: the case, a study, a .out,
+// an OpenFAST deck file.
+TEST_F(BadInput, ADeviceInThePlaceOfAnInputIsRefusedNotReadWithoutEnd) {
+  if (!fs::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
+  TempDir dir("ADeviceInThePlaceOfAnInput");
+  for (const std::string cmd : {"run /dev/zero", "check /dev/zero", "sweep /dev/zero", "stats /dev/zero"}) {
+    const fs::path err = dir.path() / "err.txt";
+    const int rc = std::system(("timeout 60 " + quote(FOWT_CLI) + " " + cmd + " -o " + quote(dir.path().string()) +
+                                " </dev/null >/dev/null 2>" + quote(err.string())).c_str());
+    ASSERT_TRUE(rc != -1 && WIFEXITED(rc)) << cmd;
+    EXPECT_EQ(WEXITSTATUS(rc), 2) << cmd << ": " << read_file(err);
+    EXPECT_NE(read_file(err).find("/dev/zero: "), std::string::npos) << cmd << ": " << read_file(err);
+  }
+}

@@ -114,6 +114,34 @@ TEST(OutputErrors, CsvWritersOnAFullDiskAreExitThree) {
   EXPECT_TRUE(contains(r.err, "standard output: No space left on device")) << r.err;
 }
 
+// The events table of a run whose line breaks (written after the .out and the summary), and a
+// sweep's summary and design files: each on a full disk is exit 3 naming the file.
+TEST(OutputErrors, EventsAndSweepFilesOnAFullDiskAreExitThree) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  Folder f("fowt_full_events");
+  fs::create_directories(f.out());
+  fs::create_symlink("/dev/full", f.out() / "case.events.csv");
+  Result r = cli("run " + f.case_path.string() + " -q -o " + f.out().string() + " --set mooring.lines.0.break_time=0.5", f.dir);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_TRUE(contains(r.err, (f.out() / "case.events.csv").string() + ": No space left on device")) << r.err;
+  // A two-design study of the same case (its summary.csv, then a design's stage file).
+  const fs::path study = f.dir / "study.yaml";
+  std::ofstream(study) << "fowtsim_sweep: 1\nbase: " << f.case_path.string()
+                       << "\nparameters:\n  - {name: cd, set: platform.hull.members.0.cd, values: [0.6, 0.8]}\nstages:\n  linear: {}\n";
+  const fs::path sw = f.dir / "sweep";
+  fs::create_directories(sw);
+  fs::create_symlink("/dev/full", sw / "summary.csv");
+  r = cli("sweep " + study.string() + " -o " + sw.string() + " --threads 1", f.dir);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_TRUE(contains(r.err, (sw / "summary.csv").string() + ": No space left on device")) << r.err;
+  const fs::path sw2 = f.dir / "sweep2";
+  fs::create_directories(sw2 / "designs");
+  fs::create_symlink("/dev/full", sw2 / "designs" / "d0002_linear.csv");
+  r = cli("sweep " + study.string() + " -o " + sw2.string() + " --threads 1", f.dir);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_TRUE(contains(r.err, "d0002_linear.csv: No space left on device")) << r.err;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Output paths that cannot be used: exit 2 with the path, not an internal error.
 
