@@ -6,6 +6,7 @@
 /// function of finite frequencies (complex: radiating waves) is the next slice of issue #29 and
 /// implements the same interface (real_valued() false), its 1/r and image parts from here.
 #include <complex>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -39,9 +40,15 @@ const char* to_string(FreeSurface f);
 /// G = 1/r + s / r', r' the distance to the image point below z = 0 (reflected in the waterplane),
 /// s = +1 (zero frequency), -1 (infinite frequency), 0 (unbounded fluid): exact panel integrals
 /// near a panel, a point source far from it (source_panel.hpp).
+///
+/// With a finite `depth` h (the bottom z = -h, dG/dz = 0 there), the infinite-frequency kind is the
+/// image series sum_m (-1)^m [1 / |x - xi_m| - 1 / |x - xi'_m|], xi_m = (xi, eta, zeta + 2 m h),
+/// xi'_m = (xi, eta, -zeta + 2 m h), m = -30..30 (the pairs decay as 1/m^3 and alternate: the
+/// remainder below 1e-6 of the first term for a body within h of the surface). The zero-frequency
+/// kind has no finite-depth form here (its image series of one sign diverges): InputError.
 class RankineGreenFunction final : public GreenFunction {
  public:
-  explicit RankineGreenFunction(FreeSurface fs, double far_ratio = 5.0) : fs_(fs), far_ratio_(far_ratio) {}
+  explicit RankineGreenFunction(FreeSurface fs, double far_ratio = 5.0, double depth = std::numeric_limits<double>::infinity());
   Influence influence(const PanelGeometry& source, const Vec3& x, bool self) const override;
   bool real_valued() const override { return true; }
   std::string name() const override;
@@ -51,6 +58,7 @@ class RankineGreenFunction final : public GreenFunction {
  private:
   FreeSurface fs_;
   double far_ratio_;
+  double depth_;
 };
 
 }  // namespace fowt::panel

@@ -1,11 +1,12 @@
 #pragma once
-/// \file The radiation (and diffraction) problem of the six rigid modes at finite frequencies (infinite depth): the
-/// rigid-mode solve (rigid_modes.hpp) with the wave Green function (wave_green_function.hpp) at
-/// each frequency, K = omega^2 / g, and the added mass and damping from its pressure integral
+/// \file The radiation (and diffraction) problem of the six rigid modes at finite frequencies, in deep water or of a
+/// finite depth: the rigid-mode solve (rigid_modes.hpp) with the wave Green function (wave_green_function.hpp,
+/// finite_depth_green_function.hpp) at each frequency, K = omega^2 / g, and the added mass and damping from its pressure integral
 /// -rho integral phi_j n_i dS = A_ij - i B_ij / omega (WAMIT's e^{i omega t}: the force on the body
 /// of a unit velocity of mode j is -(i omega A + B)). Symmetry is used as in the Rankine solve.
 /// Irregular frequencies are not removed yet (a later slice of issue #29): near them (for a
 /// floating body, above K a of about 2-3 for its waterline's size a) A and B are wrong.
+#include <limits>
 #include <vector>
 
 #include "core/types.hpp"
@@ -20,6 +21,9 @@ struct RadiationOptions {
   /// Diffraction: the headings of the incident waves (WAMIT's BETA, the direction they travel
   /// towards) [rad]; none: radiation only.
   std::vector<double> headings_rad;
+  /// The water depth [m]: infinity (deep water, wave_green_function.hpp) or finite
+  /// (finite_depth_green_function.hpp; the body above z = -depth).
+  double depth = std::numeric_limits<double>::infinity();
 };
 
 struct RadiationResult {

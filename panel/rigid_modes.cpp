@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 
 #include "core/error.hpp"
+#include "panel/dispersion.hpp"
 
 namespace fowt::panel {
 namespace {
@@ -108,6 +109,7 @@ Eigen::MatrixXcd solve(const Eigen::Matrix<Scalar, -1, -1>& K, const Eigen::Matr
 }
 
 /// The incident waves of unit amplitude (WAMIT: phi_0 = i g / omega e^{Kz} e^{-iK (x cos b + y sin b)},
+/// in depth h cosh K(z + h) / cosh Kh for e^{Kz}, K tanh Kh = omega^2 / g;
 /// the elevation e^{i omega t} at the origin, travelling towards b) at the centroids of one image
 /// of the panels (column per heading): phi_0 and d phi_0 / dn.
 struct Incident {
@@ -117,17 +119,28 @@ struct Incident {
 Incident incident_waves(const IncidentWaves& w, const Image& im, const std::vector<PanelGeometry>& p) {
   const auto n = static_cast<Eigen::Index>(p.size());
   const auto nh = static_cast<Eigen::Index>(w.headings_rad.size());
-  const double K = w.omega * w.omega / w.gravity;
+  const double nu = w.omega * w.omega / w.gravity, d = w.depth;
+  const bool finite = std::isfinite(d);
+  const double K = finite ? propagating_wavenumber(nu, d) : nu;
   Incident in{Eigen::MatrixXcd(n, nh), Eigen::MatrixXcd(n, nh)};
   const std::complex<double> I(0.0, 1.0);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Vec3 x(im.sx * p[i].centroid.x(), im.sy * p[i].centroid.y(), p[i].centroid.z());
     const Vec3 nn(im.sx * p[i].normal.x(), im.sy * p[i].normal.y(), p[i].normal.z());
+    // cosh K(z + h) / cosh Kh = e^{Kz} (1 + e^{-2K(z + h)}) / (1 + e^{-2Kh}) and its z derivative over K
+    // (the sinh ratio), without overflow; e^{Kz} in deep water.
+    double vert = std::exp(K * x.z()), dvert = vert;
+    if (finite) {
+      const double a = std::exp(-2.0 * K * (x.z() + d)), b = 1.0 + std::exp(-2.0 * K * d);
+      dvert = vert * (1.0 - a) / b;
+      vert = vert * (1.0 + a) / b;
+    }
     for (Eigen::Index h = 0; h < nh; ++h) {
       const double b = w.headings_rad[static_cast<std::size_t>(h)], c = std::cos(b), sn = std::sin(b);
-      const std::complex<double> phi0 = I * (w.gravity / w.omega) * std::exp(K * x.z()) * std::exp(-I * K * (x.x() * c + x.y() * sn));
+      const std::complex<double> e = I * (w.gravity / w.omega) * std::exp(-I * K * (x.x() * c + x.y() * sn));
+      const std::complex<double> phi0 = e * vert;
       in.phi(i, h) = phi0;
-      in.dn(i, h) = phi0 * (-I * K * c * nn.x() - I * K * sn * nn.y() + K * nn.z());
+      in.dn(i, h) = phi0 * (-I * K * c * nn.x() - I * K * sn * nn.y()) + e * K * dvert * nn.z();
     }
   }
   return in;
@@ -268,8 +281,8 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
   return s;
 }
 
-Mat6 limit_added_mass(const PanelMesh& mesh, FreeSurface fs, const RigidModeOptions& opt) {
-  return solve_rigid_modes(mesh, RankineGreenFunction(fs), opt).added_mass;
+Mat6 limit_added_mass(const PanelMesh& mesh, FreeSurface fs, const RigidModeOptions& opt, double depth) {
+  return solve_rigid_modes(mesh, RankineGreenFunction(fs, 5.0, depth), opt).added_mass;
 }
 
 }  // namespace fowt::panel

@@ -6,6 +6,7 @@
 /// added mass A_ij = -rho integral phi_j n_i dS (n out of the body). Lid panels (z = 0 everywhere)
 /// are left out; the mesh's planes of symmetry are unfolded.
 #include <complex>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,11 +38,14 @@ struct RigidModeSolution {
 };
 
 /// The incident regular waves of the diffraction problem (with the wave Green function of
-/// K = omega^2 / g): unit amplitude at the origin, travelling towards each heading (WAMIT's BETA).
+/// K = omega^2 / g, of the same depth): unit amplitude at the origin, travelling towards each heading (WAMIT's BETA).
 struct IncidentWaves {
   double omega = 1.0;    ///< [rad/s]
   double gravity = 9.80665;
   std::vector<double> headings_rad;
+  /// The water depth [m] (infinity: deep water): phi_0 carries cosh k(z + h) / cosh kh, k the
+  /// propagating wavenumber of omega^2 / g = k tanh kh (dispersion.hpp).
+  double depth = std::numeric_limits<double>::infinity();
 };
 
 /// The six modes' potentials and the added mass with the Green function g; with `waves`, also the
@@ -52,6 +56,8 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
                                     const IncidentWaves* waves = nullptr);
 
 /// The added mass at a Rankine limit (zero or infinite frequency) or in an unbounded fluid.
-Mat6 limit_added_mass(const PanelMesh& mesh, FreeSurface fs, const RigidModeOptions& opt = {});
+/// `depth`: finite only for the infinite-frequency limit (green_function.hpp).
+Mat6 limit_added_mass(const PanelMesh& mesh, FreeSurface fs, const RigidModeOptions& opt = {},
+                      double depth = std::numeric_limits<double>::infinity());
 
 }  // namespace fowt::panel
