@@ -8,6 +8,7 @@
 #include <math.h>  // POSIX j0, j1, y0, y1 (glibc)
 
 #include "core/error.hpp"
+#include "panel/panel_quadrature.hpp"
 #include "panel/dispersion.hpp"
 #include "panel/source_panel.hpp"
 
@@ -231,16 +232,11 @@ Influence FiniteDepthGreenFunction::influence(const PanelGeometry& g, const Vec3
     f.grad += w.grad * g.area;
     return f;
   }
-  for (int t = 1; t + 1 < g.n; ++t) {  // 3 points a triangle of the fan (wave_green_function.cpp)
-    const Vec3 &a = g.v[0], &bb = g.v[t], &c = g.v[t + 1];
-    const double area = 0.5 * (bb - a).cross(c - a).norm();
-    for (int k = 0; k < 3; ++k) {
-      const Vec3& p = k == 0 ? a : k == 1 ? bb : c;
-      const Vec3 q = (2.0 / 3.0) * p + (1.0 / 6.0) * (a + bb + c - p);
-      const WavePoint w = finite_depth_wave_part(nu_, h_, k0_, x, q);
-      f.phi += w.g * (area / 3.0);
-      f.grad += w.grad * (area / 3.0);
-    }
+  // 3 points on each triangle of the panel's fan (panel_quadrature.hpp), finer on the free surface.
+  for (const auto& [q, wq] : panel_points(g, wave_subdivisions(g, x))) {
+    const WavePoint w = finite_depth_wave_part(nu_, h_, k0_, x, q);
+    f.phi += w.g * wq;
+    f.grad += w.grad * wq;
   }
   return f;
 }

@@ -51,6 +51,7 @@ class FiniteDepthGreenFunction final : public GreenFunction {
   bool real_valued() const override { return false; }
   std::string name() const override;
   double wavenumber() const { return k0_; }  ///< k0, the propagating wavenumber
+  double free_surface_nu() const override { return nu_; }
 
  private:
   double nu_, h_, k0_, far_ratio_;

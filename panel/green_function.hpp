@@ -29,6 +29,8 @@ class GreenFunction {
   /// Whether every influence is real (the solve then runs in real arithmetic).
   virtual bool real_valued() const = 0;
   virtual std::string name() const = 0;
+  /// nu = omega^2 / g of the free-surface condition dG/dz = nu G (0 for the Rankine kinds).
+  virtual double free_surface_nu() const { return 0.0; }
 };
 
 /// The free-surface condition of the Rankine limits: none (an unbounded fluid), the zero-frequency

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "panel/dispersion.hpp"
+#include "panel/waterline_lid.hpp"
 
 namespace fowt::panel {
 namespace {
@@ -46,9 +47,12 @@ double weight(const Image& im, int ex, int ey) { return (im.sx < 0 ? ex : 1) * (
 /// Fills the normal-velocity (K) and potential (S) influence matrices of each parity class, row i
 /// at the given panel i's centroid, column j the given panel j with its images weighted by the
 /// class's parity: each influence computed once, added to every class.
+/// Rows from `nb` on are the lid's (irregular_lid): their equation is phi + (2 pi / nu) sigma = 0
+/// (see solve_rigid_modes), so K holds the potential influence there and 2 pi / nu on the diagonal.
 template <class Scalar>
-void assemble(const std::vector<PanelGeometry>& p, const std::vector<Image>& images, const std::vector<ParityClass>& classes,
-              const GreenFunction& g, std::vector<Eigen::Matrix<Scalar, -1, -1>>& K, std::vector<Eigen::Matrix<Scalar, -1, -1>>& S) {
+void assemble(const std::vector<PanelGeometry>& p, std::size_t nb, const std::vector<Image>& images,
+              const std::vector<ParityClass>& classes, const GreenFunction& g, std::vector<Eigen::Matrix<Scalar, -1, -1>>& K,
+              std::vector<Eigen::Matrix<Scalar, -1, -1>>& S) {
   const auto n = static_cast<Eigen::Index>(p.size());
   const std::size_t nc = classes.size();
   K.assign(nc, Eigen::Matrix<Scalar, -1, -1>::Zero(n, n));
@@ -78,6 +82,7 @@ void assemble(const std::vector<PanelGeometry>& p, const std::vector<Image>& ima
           kn = p[i].normal.cast<std::complex<double>>().dot(f.grad);  // dot() conjugates its left side: n real
           phi = f.phi;
         }
+        if (static_cast<std::size_t>(i) >= nb) kn = phi + (self ? 2.0 * kPi / g.free_surface_nu() : 0.0);
         for (std::size_t c = 0; c < nc; ++c) {
           const double w = weight(im, classes[c].ex, classes[c].ey);
           K[c](i, j) += w * kn;
@@ -194,6 +199,34 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
     if (q.n >= 3 && q.area > 0.0) p.push_back(q), given.push_back(x);
   }
   if (p.empty()) throw InputError((mesh.source.empty() ? std::string("mesh") : mesh.source) + ": no wetted panel to solve for");
+  const std::size_t nb = p.size();
+  // The irregular frequencies (John 1950) are the eigenvalues of the interior problem of the
+  // sources' potential: Laplace's equation inside the body, phi = 0 on its wetted surface, dphi/dz
+  // = nu phi on the interior free surface. With sources sigma also on that lid, the condition there
+  // is replaced by dphi/dz = -nu phi (from below), whose interior problem has none (Green's
+  // identity: int |grad phi|^2 = -nu int_lid phi^2), and the exterior problem is unchanged. On
+  // the lid dphi/dz - nu phi = 4 pi sigma (the sources' jump: G satisfies the free-surface
+  // condition off the source, its 1/r + 1/r' = 2/r there), so the lid's equation is
+  // phi + (2 pi / nu) sigma = 0. (A Dirichlet lid, phi = 0, also removes them but leaves the
+  // interior potential discontinuous at the waterline, and its sources singular there.)
+  if (opt.irregular_lid) {
+    if (!(g.free_surface_nu() > 0.0))
+      throw InputError("panel solve (" + g.name() + "): the irregular-frequency lid needs a finite frequency (the wave Green function)");
+    // The mesh's own lid panels (in the symmetry used), or a lid generated from the waterline.
+    PanelMesh own = mesh;
+    own.panels.clear();
+    for (const Panel& x : mesh.panels)
+      if (is_lid_panel(x)) own.panels.push_back(x);
+    if (!own.panels.empty() && (mesh.symmetric_x != wet.symmetric_x || mesh.symmetric_y != wet.symmetric_y)) {
+      own = unfold_symmetry(own);
+      own.symmetric_x = own.symmetric_y = false;
+    }
+    const PanelMesh lid = own.panels.empty() ? waterline_lid(wet) : own;
+    for (const Panel& x : lid.panels) {
+      PanelGeometry q = panel_geometry(x);
+      if (q.n >= 3 && q.area > 0.0) p.push_back(q), given.push_back(x);
+    }
+  }
   std::vector<Image> images;
   for (int sy : {1, -1})
     for (int sx : {1, -1}) {
@@ -208,12 +241,13 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
     }
   const auto n = static_cast<Eigen::Index>(p.size());
   Eigen::MatrixXd normals(n, 6);  // the generalised normals (n, (x - x_ref) x n)
-  for (Eigen::Index i = 0; i < n; ++i) {
+  normals.setZero();  // the lid's rows stay zero: phi = 0 there in every problem
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(nb); ++i) {
     normals.block<1, 3>(i, 0) = p[i].normal.transpose();
     normals.block<1, 3>(i, 3) = (p[i].centroid - opt.reference).cross(p[i].normal).transpose();
   }
   RigidModeSolution s;
-  s.panels = p.size() * images.size();
+  s.panels = nb * images.size();
   s.potential.resize(n, 6);
   // The incident waves at each image of each panel, and the scattered potential there (summed
   // over the classes).
@@ -223,6 +257,10 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
   std::vector<Eigen::MatrixXcd> scattered;
   for (const Image& im : images) {
     incident.push_back(waves ? incident_waves(*waves, im, p) : Incident{});
+    if (waves) {
+      incident.back().phi.bottomRows(n - static_cast<Eigen::Index>(nb)).setZero();
+      incident.back().dn.bottomRows(n - static_cast<Eigen::Index>(nb)).setZero();
+    }
     scattered.push_back(Eigen::MatrixXcd::Zero(n, nh));
   }
   // The parity classes of the modes (one without symmetry) and their modes.
@@ -241,9 +279,9 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
   std::vector<Eigen::MatrixXd> Kr, Sr;
   std::vector<Eigen::MatrixXcd> Kc, Sc;
   if (g.real_valued()) {
-    assemble<double>(p, images, classes, g, Kr, Sr);
+    assemble<double>(p, nb, images, classes, g, Kr, Sr);
   } else {
-    assemble<std::complex<double>>(p, images, classes, g, Kc, Sc);
+    assemble<std::complex<double>>(p, nb, images, classes, g, Kc, Sc);
   }
   // One solve per parity class.
   for (std::size_t ci = 0; ci < classes.size(); ++ci) {
@@ -278,6 +316,7 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
       s.pressure_integral(a, b) = -opt.density * static_cast<double>(images.size()) * sum;
       s.added_mass(a, b) = s.pressure_integral(a, b).real();
     }
+  s.potential.conservativeResize(static_cast<Eigen::Index>(nb), 6);  // the body's panels only
   return s;
 }
 

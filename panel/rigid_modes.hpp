@@ -4,7 +4,8 @@
 /// the mode's (n, (x - x_ref) x n), solved densely (Eigen PartialPivLU, one factorisation for the
 /// six right-hand sides); the influence matrix is filled in parallel over its rows (OpenMP). The
 /// added mass A_ij = -rho integral phi_j n_i dS (n out of the body). Lid panels (z = 0 everywhere)
-/// are left out; the mesh's planes of symmetry are unfolded.
+/// are left out of the wetted surface, and used (or generated) with `irregular_lid`; the mesh's
+/// planes of symmetry are used when the reference point is on them, else unfolded.
 #include <complex>
 #include <limits>
 #include <vector>
@@ -20,6 +21,11 @@ namespace fowt::panel {
 struct RigidModeOptions {
   double density = 1025.0;           ///< rho [kg/m^3]
   Vec3 reference = Vec3::Zero();     ///< the point the rotations are about (WAMIT: the body origin)
+  /// Remove the irregular frequencies (WAMIT's IRR = 1): sources also on the interior free surface
+  /// (the mesh's own lid panels at z = 0, or waterline_lid.hpp's), whose potential is made zero
+  /// there (the extended boundary integral equations, Lee, Newman & Zhu 1996): the interior
+  /// Dirichlet problem that has the irregular frequencies as its eigenvalues then has none.
+  bool irregular_lid = false;
 };
 
 using Mat6c = Eigen::Matrix<std::complex<double>, 6, 6>;

@@ -6,6 +6,7 @@
 #include <math.h>  // POSIX j0, j1, y0, y1 (glibc)
 
 #include "core/error.hpp"
+#include "panel/panel_quadrature.hpp"
 #include "panel/struve.hpp"
 
 namespace fowt::panel {
@@ -129,18 +130,11 @@ Influence WaveGreenFunction::influence(const PanelGeometry& g, const Vec3& x, bo
     f.grad += w.grad * g.area;
     return f;
   }
-  // A 3-point rule on each triangle of the fan from the first vertex (points at the mid-way of
-  // each vertex and the centroid: barycentric (2/3, 1/6, 1/6); exact for quadratics).
-  for (int t = 1; t + 1 < g.n; ++t) {
-    const Vec3 &a = g.v[0], &b = g.v[t], &c = g.v[t + 1];
-    const double area = 0.5 * (b - a).cross(c - a).norm();
-    for (int k = 0; k < 3; ++k) {
-      const Vec3& p = k == 0 ? a : k == 1 ? b : c;
-      const Vec3 q = (2.0 / 3.0) * p + (1.0 / 6.0) * (a + b + c - p);
-      const WavePoint w = wave_part(k_, x, q);
-      f.phi += w.g * (area / 3.0);
-      f.grad += w.grad * (area / 3.0);
-    }
+  // 3 points on each triangle of the panel's fan (panel_quadrature.hpp), finer on the free surface.
+  for (const auto& [q, wq] : panel_points(g, wave_subdivisions(g, x))) {
+    const WavePoint w = wave_part(k_, x, q);
+    f.phi += w.g * wq;
+    f.grad += w.grad * wq;
   }
   return f;
 }

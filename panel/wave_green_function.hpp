@@ -54,6 +54,7 @@ class WaveGreenFunction final : public GreenFunction {
   bool real_valued() const override { return false; }
   std::string name() const override;
   double wavenumber() const { return k_; }
+  double free_surface_nu() const override { return k_; }
 
  private:
   double k_;
