@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,8 +29,8 @@ namespace fowt::apps {
 namespace {
 
 struct PanelArgs {
-  std::string mesh, omega, headings, output;
-  bool limits = false, allow_open = false;
+  std::string mesh, omega, headings, output, depth;
+  bool limits = false, allow_open = false, lid = false;
   double rho = 1025.0, max_aspect = 20.0;
 };
 
@@ -87,8 +88,25 @@ void progress_bar(std::size_t done, std::size_t total) {
   std::fflush(stderr);
 }
 
+/// --depth: a depth > 0 [m]; "inf", "infinite" or a negative value (WAMIT's HBOT < 0) for deep water.
+double parse_depth(const std::string& spec) {
+  if (spec.empty() || spec == "inf" || spec == "infinite") return std::numeric_limits<double>::infinity();
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(spec, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != spec.size() || std::isnan(v) || v == 0.0)
+    throw InputError("panel: --depth '" + spec + "': expected the water depth > 0 [m], or inf (deep water; also a negative value, as WAMIT's HBOT)");
+  return v < 0.0 ? std::numeric_limits<double>::infinity() : v;
+}
+
 int run_panel(const PanelArgs& a) {
   if (!(a.rho > 0.0)) throw InputError("panel: --rho " + std::to_string(a.rho) + "; expected a density > 0");
+  const double depth = parse_depth(a.depth);
+  const bool finite_depth = std::isfinite(depth);
   const panel::GdfFile g = panel::read_gdf(a.mesh);
   panel::MeshCheckOptions opt;
   opt.allow_open = a.allow_open;
@@ -115,14 +133,15 @@ int run_panel(const PanelArgs& a) {
   std::vector<double> beta = a.headings.empty() ? std::vector<double>{} : parse_list(a.headings, "--headings", false);
   if (!beta.empty() && omega.empty()) throw InputError("panel: --headings " + a.headings + " needs --omega (the frequencies)");
   if (!a.output.empty() && omega.empty()) throw InputError("panel: -o " + a.output + " needs --omega (the frequencies to write)");
+  if (a.lid && omega.empty()) throw InputError("panel: --lid needs --omega (the irregular frequencies are those of finite frequencies)");
   if (a.limits) {
     const panel::RigidModeOptions ro{a.rho, Vec3::Zero()};
     std::printf("added mass, rho %g kg/m^3, about the mesh's origin (Rankine source panels, symmetry used):\n", a.rho);
-    print_matrix("zero frequency", panel::limit_added_mass(g.mesh, panel::FreeSurface::zero_frequency, ro));
-    print_matrix("infinite frequency", panel::limit_added_mass(g.mesh, panel::FreeSurface::infinite_frequency, ro));
+    if (!finite_depth) print_matrix("zero frequency", panel::limit_added_mass(g.mesh, panel::FreeSurface::zero_frequency, ro));
+    print_matrix("infinite frequency", panel::limit_added_mass(g.mesh, panel::FreeSurface::infinite_frequency, ro, depth));
   }
   if (!omega.empty()) {
-    panel::RadiationOptions rad{a.rho, g.gravity, Vec3::Zero(), {}};
+    panel::RadiationOptions rad{a.rho, g.gravity, Vec3::Zero(), {}, depth, a.lid};
     for (double b : beta) rad.headings_rad.push_back(b * kDegToRad);
     const panel::RadiationResult r = panel::solve_radiation(g.mesh, omega, rad, progress_bar);
     hydro::RadiationCoefficients c;
@@ -130,11 +149,15 @@ int run_panel(const PanelArgs& a) {
     c.added_mass = r.added_mass;
     c.damping = r.damping;
     const panel::RigidModeOptions ro{a.rho, Vec3::Zero()};
-    c.added_mass_zero = panel::limit_added_mass(g.mesh, panel::FreeSurface::zero_frequency, ro);
-    c.added_mass_infinite = panel::limit_added_mass(g.mesh, panel::FreeSurface::infinite_frequency, ro);
-    c.has_zero = c.has_infinite = true;
-    std::printf("radiation: %zu frequencies, %zu panels (symmetry unfolded), rho %g kg/m^3, g %g m/s^2\n", omega.size(), r.panels,
-                a.rho, g.gravity);
+    // In finite depth the zero-frequency limit is left out (its image series diverges; the .1 has no
+    // PER = -1 rows), the infinite-frequency one has the bottom's images.
+    if (!finite_depth) c.added_mass_zero = panel::limit_added_mass(g.mesh, panel::FreeSurface::zero_frequency, ro);
+    c.added_mass_infinite = panel::limit_added_mass(g.mesh, panel::FreeSurface::infinite_frequency, ro, depth);
+    c.has_zero = !finite_depth;
+    c.has_infinite = true;
+    std::printf("radiation: %zu frequencies, %zu panels (symmetry unfolded), rho %g kg/m^3, g %g m/s^2, depth %s%s\n", omega.size(),
+                r.panels, a.rho, g.gravity, finite_depth ? (std::to_string(depth) + " m").c_str() : "infinite",
+                a.lid ? ", irregular frequencies removed (lid)" : "");
     for (std::size_t k = 0; k < omega.size(); ++k)
       std::printf("  omega %8.4f rad/s: A11 %13.5e A33 %13.5e A55 %13.5e  B11 %13.5e B33 %13.5e B55 %13.5e\n", omega[k],
                   r.added_mass[k](0, 0), r.added_mass[k](2, 2), r.added_mass[k](4, 4), r.damping[k](0, 0), r.damping[k](2, 2),
@@ -178,6 +201,12 @@ Action add_panel(CLI::App& cli) {
                   "also solve the diffraction problem for waves travelling towards these headings [deg]: START:STOP:STEP or b1,b2,...")
       ->type_name("LIST");
   cmd->add_option("-o,--output", a->output, "write WAMIT's DIR/NAME.1, DIR/NAME.hst (and DIR/NAME.3 with --headings; needs --omega)")->type_name("DIR/NAME");
+  cmd->add_option("--depth", a->depth,
+                  "water depth [m] (default inf: deep water; a negative value, as WAMIT's HBOT, is deep water too)")
+      ->type_name("H");
+  cmd->add_flag("--lid", a->lid,
+                "remove the irregular frequencies (WAMIT's IRR = 1): a lid on the interior free surface, the mesh's own lid panels or "
+                "one generated from the waterline");
   cmd->add_flag("--allow-open", a->allow_open, "edges with no neighbour are warnings, not errors");
   cmd->add_option("--max-aspect", a->max_aspect, "warn above this panel aspect ratio, longest edge^2 / area (default 20)")
       ->type_name("A");

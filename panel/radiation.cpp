@@ -36,7 +36,7 @@ RadiationResult solve_radiation(const PanelMesh& mesh, const std::vector<double>
     if (std::isfinite(opt.depth)) g = std::make_unique<FiniteDepthGreenFunction>(nu, opt.depth);
     else g = std::make_unique<WaveGreenFunction>(nu);
     const IncidentWaves waves{w, opt.gravity, opt.headings_rad, opt.depth};
-    const RigidModeSolution s = solve_rigid_modes(mesh, *g, {opt.density, opt.reference}, opt.headings_rad.empty() ? nullptr : &waves);
+    const RigidModeSolution s = solve_rigid_modes(mesh, *g, {opt.density, opt.reference, opt.irregular_lid}, opt.headings_rad.empty() ? nullptr : &waves);
     if (!opt.headings_rad.empty()) r.excitation.push_back(s.excitation), r.haskind.push_back(s.haskind);
     r.added_mass.push_back(s.pressure_integral.real());
     r.damping.push_back(-w * s.pressure_integral.imag());

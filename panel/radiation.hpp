@@ -4,8 +4,8 @@
 /// finite_depth_green_function.hpp) at each frequency, K = omega^2 / g, and the added mass and damping from its pressure integral
 /// -rho integral phi_j n_i dS = A_ij - i B_ij / omega (WAMIT's e^{i omega t}: the force on the body
 /// of a unit velocity of mode j is -(i omega A + B)). Symmetry is used as in the Rankine solve.
-/// Irregular frequencies are not removed yet (a later slice of issue #29): near them (for a
-/// floating body, above K a of about 2-3 for its waterline's size a) A and B are wrong.
+/// Irregular frequencies are removed with `irregular_lid`; without it, near them (for a floating
+/// body, above K a of about 2-3 for its waterline's size a) A, B and X are wrong.
 #include <limits>
 #include <vector>
 
@@ -24,6 +24,8 @@ struct RadiationOptions {
   /// The water depth [m]: infinity (deep water, wave_green_function.hpp) or finite
   /// (finite_depth_green_function.hpp; the body above z = -depth).
   double depth = std::numeric_limits<double>::infinity();
+  /// Remove the irregular frequencies with a lid on the interior free surface (rigid_modes.hpp).
+  bool irregular_lid = false;
 };
 
 struct RadiationResult {
