@@ -67,5 +67,42 @@ TEST(PanelRadiationCli, WritesWamitFilesTheReadersRead) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(PanelRadiationCli, FiniteDepthAndLid) {
+  // --depth H --lid: the solve of finite depth with the irregular-frequency lid, as the library's;
+  // the .1 of finite depth has no zero-frequency rows (PER = -1), its infinite-frequency rows the
+  // bottom's images. Bad --depth: exit 2 naming it.
+  const auto dir = std::filesystem::temp_directory_path() / "fowt_panel_depth_cli";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "out.txt").string(), err = (dir / "err.txt").string();
+  panel::GdfFile g;
+  g.title = "hemisphere R = 1, quarter";
+  g.ulen = 1.0;
+  g.gravity = 9.81;
+  g.mesh = panel::symmetric_part(panel::hemisphere(1.0, 2.0 * kPi / 12), true, true);
+  const std::string gdf = (dir / "hemi.gdf").string();
+  panel::write_gdf(gdf, g);
+  const std::string base = (dir / "hemi").string();
+  const int rc = test::run_cli_split("panel " + gdf + " --omega 3.0 --headings 0 --depth 3 --lid -o " + base, out, err);
+  ASSERT_EQ(WEXITSTATUS(rc), 0) << test::slurp(err);
+  EXPECT_NE(test::slurp(out).find("depth 3"), std::string::npos) << test::slurp(out);
+  const hydro::RadiationCoefficients r = io::read_wamit_radiation(base + ".1", 1.0, 1025.0, 9.81);
+  EXPECT_FALSE(r.has_zero);
+  EXPECT_TRUE(r.has_infinite);
+  panel::RadiationOptions o{1025.0, 9.81, Vec3::Zero(), {0.0}};
+  o.depth = 3.0;
+  o.irregular_lid = true;
+  const panel::RadiationResult s = panel::solve_radiation(g.mesh, {3.0}, o);
+  EXPECT_LT((r.added_mass[0] - s.added_mass[0]).cwiseAbs().maxCoeff(), 2e-6 * s.added_mass[0].cwiseAbs().maxCoeff());
+  EXPECT_LT((r.damping[0] - s.damping[0]).cwiseAbs().maxCoeff(), 2e-6 * s.damping[0].cwiseAbs().maxCoeff());
+  for (const char* bad : {"0", "x"}) {
+    EXPECT_EQ(WEXITSTATUS(test::run_cli_split("panel " + gdf + " --omega 1 --depth " + bad, out, err)), 2) << bad;
+    EXPECT_NE(test::slurp(err).find("--depth"), std::string::npos) << test::slurp(err);
+  }
+  // The hemisphere reaches z = -1 m: a depth of 0.5 m puts it below the sea bed.
+  EXPECT_EQ(WEXITSTATUS(test::run_cli_split("panel " + gdf + " --omega 1 --depth 0.5", out, err)), 2);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace fowt

@@ -81,5 +81,21 @@ TEST(FiniteDepthRadiation, DeepWaterLimitAndLongWaves) {
   EXPECT_NEAR(std::abs(l.excitation[0][0](2)), kRho * kG * kPi, 0.05 * kRho * kG * kPi);
 }
 
+TEST(FiniteDepthRadiation, InfiniteFrequencyLimitOfTheImageSeries) {
+  // The infinite-frequency limit in h = 1.5 m (phi = 0 on z = 0, dphi/dz = 0 on the bed: the image
+  // series, green_function.hpp) is what the finite-depth wave solve tends to as nu grows: at
+  // nu a = 200 within 1 % (measured: A33 1308.9 / 1306.1, A11 668.7 / 664.7 kg), and differs from
+  // the deep-water limit (A33 1082.8: the bed 0.5 a below the keel).
+  const PanelMesh m = symmetric_part(hemisphere(1.0, 2.0 * kPi / 16), true, true);
+  const Mat6 a = limit_added_mass(m, FreeSurface::infinite_frequency, {kRho, Vec3::Zero()}, 1.5);
+  const Mat6 deep = limit_added_mass(m, FreeSurface::infinite_frequency, {kRho, Vec3::Zero()});
+  RadiationOptions o{kRho, kG, Vec3::Zero(), {}};
+  o.depth = 1.5;
+  const RadiationResult r = solve_radiation(m, {std::sqrt(200.0 * kG)}, o);
+  for (int i : {0, 2}) EXPECT_NEAR(r.added_mass[0](i, i), a(i, i), 0.01 * a(i, i)) << i;
+  EXPECT_GT(a(2, 2), 1.1 * deep(2, 2));
+  EXPECT_THROW(limit_added_mass(m, FreeSurface::zero_frequency, {kRho, Vec3::Zero()}, 1.5), InputError);
+}
+
 }  // namespace
 }  // namespace fowt::panel
