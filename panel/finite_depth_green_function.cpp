@@ -137,11 +137,8 @@ WavePoint from_radial(C g, C gr, C gz, const Vec3& x, const Vec3& xi) {
   return {g, Eigen::Vector3cd(gr * ux, gr * uy, gz)};
 }
 
-}  // namespace
-
-WavePoint finite_depth_green_series(double nu, double h, const Vec3& x, const Vec3& xi) {
-  check_points(h, x, xi);
-  const double k0 = propagating_wavenumber(nu, h);
+/// John's series with k0 and the evanescent roots given (those beyond `roots` computed here).
+WavePoint john_series(double nu, double h, double k0, const std::vector<double>& roots, const Vec3& x, const Vec3& xi) {
   const double R = std::hypot(x.x() - xi.x(), x.y() - xi.y());
   if (!(R > 0.0)) throw NumericalError("finite-depth Green function: John's series at R = 0");
   const double a = k0 * (x.z() + h), b = k0 * (xi.z() + h), c = k0 * h;
@@ -152,7 +149,7 @@ WavePoint finite_depth_green_series(double nu, double h, const Vec3& x, const Ve
   C gr = kPi * c0 * k0 * C(y1v, j1v);
   C gz = -kPi * c0z * C(y0v, j0v);
   for (int n = 1; n < 100000; ++n) {
-    const double kn = evanescent_wavenumber(nu, h, n);
+    const double kn = static_cast<std::size_t>(n) <= roots.size() ? roots[n - 1] : evanescent_wavenumber(nu, h, n);
     if (kn * R > 36.0) break;
     const double q = kn * kn + nu * nu, cn = 4.0 * q / (q * h - nu);
     const double ca = std::cos(kn * (x.z() + h)), cb = std::cos(kn * (xi.z() + h)), sa = std::sin(kn * (x.z() + h));
@@ -164,10 +161,19 @@ WavePoint finite_depth_green_series(double nu, double h, const Vec3& x, const Ve
   return from_radial(g, gr, gz, x, xi);
 }
 
-WavePoint finite_depth_wave_part(double nu, double h, double k0, const Vec3& x, const Vec3& xi) {
+/// The evanescent roots John's series needs at R >= h / 2 (k_n h / 2 up to 36).
+std::vector<double> series_roots(double nu, double h) {
+  std::vector<double> r;
+  for (int n = 1;; ++n) {
+    r.push_back(evanescent_wavenumber(nu, h, n));
+    if (r.back() * 0.5 * h > 36.0) return r;
+  }
+}
+
+WavePoint wave_part_with(double nu, double h, double k0, const std::vector<double>& roots, const Vec3& x, const Vec3& xi) {
   const double R = std::hypot(x.x() - xi.x(), x.y() - xi.y());
   if (R >= 0.5 * h) {
-    WavePoint p = finite_depth_green_series(nu, h, x, xi);
+    WavePoint p = john_series(nu, h, k0, roots, x, xi);
     double g;
     Vec3 grad;
     rankine_terms(h, x, xi, g, grad);
@@ -191,6 +197,17 @@ WavePoint finite_depth_wave_part(double nu, double h, double k0, const Vec3& x, 
   return p;
 }
 
+}  // namespace
+
+WavePoint finite_depth_green_series(double nu, double h, const Vec3& x, const Vec3& xi) {
+  check_points(h, x, xi);
+  return john_series(nu, h, propagating_wavenumber(nu, h), {}, x, xi);
+}
+
+WavePoint finite_depth_wave_part(double nu, double h, double k0, const Vec3& x, const Vec3& xi) {
+  return wave_part_with(nu, h, k0, {}, x, xi);
+}
+
 WavePoint finite_depth_green(double nu, double h, const Vec3& x, const Vec3& xi) {
   check_points(h, x, xi);
   WavePoint p = finite_depth_wave_part(nu, h, propagating_wavenumber(nu, h), x, xi);
@@ -209,6 +226,7 @@ FiniteDepthGreenFunction::FiniteDepthGreenFunction(double nu, double depth, doub
   if (!(depth > 0.0) || !std::isfinite(depth))
     throw InputError("finite-depth Green function: depth " + std::to_string(depth) + " m; expected a finite depth > 0");
   k0_ = propagating_wavenumber(nu, depth);
+  roots_ = series_roots(nu, depth);
 }
 
 std::string FiniteDepthGreenFunction::name() const {
@@ -227,14 +245,14 @@ Influence FiniteDepthGreenFunction::influence(const PanelGeometry& g, const Vec3
   Influence f{phi, grad.cast<C>()};
   const Vec3 image(g.centroid.x(), g.centroid.y(), -g.centroid.z());
   if ((x - image).norm() > far_ratio_ * g.diameter) {
-    const WavePoint w = finite_depth_wave_part(nu_, h_, k0_, x, g.centroid);
+    const WavePoint w = wave_part_with(nu_, h_, k0_, roots_, x, g.centroid);
     f.phi += w.g * g.area;
     f.grad += w.grad * g.area;
     return f;
   }
   // 3 points on each triangle of the panel's fan (panel_quadrature.hpp), finer on the free surface.
   for (const auto& [q, wq] : panel_points(g, wave_subdivisions(g, x))) {
-    const WavePoint w = finite_depth_wave_part(nu_, h_, k0_, x, q);
+    const WavePoint w = wave_part_with(nu_, h_, k0_, roots_, x, q);
     f.phi += w.g * wq;
     f.grad += w.grad * wq;
   }

@@ -26,6 +26,7 @@
 /// free-surface image.
 #include <complex>
 #include <string>
+#include <vector>
 
 #include "panel/green_function.hpp"
 #include "panel/wave_green_function.hpp"
@@ -55,6 +56,7 @@ class FiniteDepthGreenFunction final : public GreenFunction {
 
  private:
   double nu_, h_, k0_, far_ratio_;
+  std::vector<double> roots_;  ///< the evanescent wavenumbers John's series needs (R >= h / 2)
   RankineGreenFunction rankine_;
 };
 
