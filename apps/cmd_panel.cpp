@@ -103,6 +103,12 @@ double parse_depth(const std::string& spec) {
   return v < 0.0 ? std::numeric_limits<double>::infinity() : v;
 }
 
+std::string depth_text(double depth) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g m", depth);
+  return b;
+}
+
 int run_panel(const PanelArgs& a) {
   if (!(a.rho > 0.0)) throw InputError("panel: --rho " + std::to_string(a.rho) + "; expected a density > 0");
   const double depth = parse_depth(a.depth);
@@ -156,7 +162,7 @@ int run_panel(const PanelArgs& a) {
     c.has_zero = !finite_depth;
     c.has_infinite = true;
     std::printf("radiation: %zu frequencies, %zu panels (symmetry unfolded), rho %g kg/m^3, g %g m/s^2, depth %s%s\n", omega.size(),
-                r.panels, a.rho, g.gravity, finite_depth ? (std::to_string(depth) + " m").c_str() : "infinite",
+                r.panels, a.rho, g.gravity, finite_depth ? depth_text(depth).c_str() : "infinite",
                 a.lid ? ", irregular frequencies removed (lid)" : "");
     for (std::size_t k = 0; k < omega.size(); ++k)
       std::printf("  omega %8.4f rad/s: A11 %13.5e A33 %13.5e A55 %13.5e  B11 %13.5e B33 %13.5e B55 %13.5e\n", omega[k],

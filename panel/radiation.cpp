@@ -24,8 +24,8 @@ RadiationResult solve_radiation(const PanelMesh& mesh, const std::vector<double>
     for (const Panel& p : mesh.panels)
       for (const Vec3& v : p.v) zmin = std::min(zmin, v.z());
     if (zmin < -opt.depth)
-      throw InputError("panel radiation: the mesh reaches z = " + std::to_string(zmin) + " m, below the sea bed at depth " +
-                       std::to_string(opt.depth) + " m");
+      throw InputError((mesh.source.empty() ? std::string("panel radiation: the mesh") : mesh.source + ": the mesh") + " reaches z = " +
+                       std::to_string(zmin) + " m, below the sea bed at depth " + std::to_string(opt.depth) + " m (--depth)");
   }
   RadiationResult r;
   r.omega = omega;

@@ -19,7 +19,7 @@ namespace {
 
 using C = std::complex<double>;
 
-TEST(Dispersion, RootsSatisfyTheirEquations) {
+TEST(PanelDispersion, RootsSatisfyTheirEquations) {
   for (double y : {1e-4, 0.05, 1.0, 3.0, 30.0, 400.0}) {  // nu h from shallow to deep water
     const double h = 7.0, nu = y / h, k0 = propagating_wavenumber(nu, h);
     EXPECT_NEAR(k0 * std::tanh(k0 * h), nu, 1e-14 * nu) << y;

@@ -71,7 +71,9 @@ TEST(IrregularFrequencies, TruncatedCylinderAcrossTheFirstHeaveAndSurgeOnes) {
   const double v = kRho * kPi;
   for (bool lid : {false, true}) {
     const RadiationResult h = solve(m, {kHeaveIrregular - 0.1, kHeaveIrregular, kHeaveIrregular + 0.1}, lid);
-    const RadiationResult s = solve(m, {kSurgeIrregular - 0.1, kSurgeIrregular, kSurgeIrregular + 0.1}, lid);
+    // The surge triple only outside the sanitizer build (5-10 times slower).
+    const bool surge = !std::getenv("FOWT_SANITIZED");
+    const RadiationResult s = surge ? solve(m, {kSurgeIrregular - 0.1, kSurgeIrregular, kSurgeIrregular + 0.1}, lid) : h;
     auto a33 = [&](int k) { return h.added_mass[k](2, 2) / v; };
     auto b33 = [&](int k) { return h.damping[k](2, 2) / (v * h.omega[k]); };
     auto a11 = [&](int k) { return s.added_mass[k](0, 0) / v; };
@@ -82,14 +84,16 @@ TEST(IrregularFrequencies, TruncatedCylinderAcrossTheFirstHeaveAndSurgeOnes) {
     if (!lid) {
       EXPECT_GT(std::abs(a33(1) - ma33), 0.03 * ma33);  // the spike
       EXPECT_LT(b33(1), 0.0);
-      EXPECT_LT(b11(1), 0.5 * mb11);
+      if (surge) EXPECT_LT(b11(1), 0.5 * mb11);
     } else {
       EXPECT_LT(std::abs(a33(1) - ma33), 0.005 * ma33);  // smooth: on the chord of its neighbours
       EXPECT_GT(b33(2), 0.0);
       EXPECT_GT(b33(1), b33(2));
       EXPECT_GT(b33(0), b33(1));
-      EXPECT_LT(std::abs(a11(1) - ma11), 0.01 * ma11);
-      EXPECT_LT(std::abs(b11(1) - mb11), 0.02 * mb11);
+      if (surge) {
+        EXPECT_LT(std::abs(a11(1) - ma11), 0.01 * ma11);
+        EXPECT_LT(std::abs(b11(1) - mb11), 0.02 * mb11);
+      }
     }
   }
   // The lid needs a finite frequency: the Rankine limits have no irregular frequencies.
