@@ -31,7 +31,7 @@ TEST(FiniteDepthRadiation, HemisphereEnergyRelationAndHaskind) {
   // Measured (h = 2 m; solve / energy relation, N s/m):
   //   nu a 0.3: B33 1683.2 / 1679.2, B11 260.2 / 258.2;  nu a 1.0: B33 1768.6 / 1776.5, B11 2411.3 / 2414.2
   // (deep water, the same meshes: B33 at nu a 0.3 about 1190: the bottom at h = 2 a raises it by 40 %).
-  if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "meshes of 21 and 73 quarter panels at 2 frequencies in finite depth";
+  if (std::getenv("FOWT_SANITIZED")) GTEST_SKIP() << "meshes of 16 and 64 quarter panels at 2 frequencies in finite depth";
   const double h = 2.0;
   const std::vector<double> nu{0.3, 1.0};
   std::vector<double> w;
