@@ -8,6 +8,8 @@
 #include <Eigen/LU>
 
 #include "core/error.hpp"
+#include "panel/dispersion.hpp"
+#include "panel/waterline_lid.hpp"
 
 namespace fowt::panel {
 namespace {
@@ -45,9 +47,12 @@ double weight(const Image& im, int ex, int ey) { return (im.sx < 0 ? ex : 1) * (
 /// Fills the normal-velocity (K) and potential (S) influence matrices of each parity class, row i
 /// at the given panel i's centroid, column j the given panel j with its images weighted by the
 /// class's parity: each influence computed once, added to every class.
+/// Rows from `nb` on are the lid's (irregular_lid): their equation is phi + (2 pi / nu) sigma = 0
+/// (see solve_rigid_modes), so K holds the potential influence there and 2 pi / nu on the diagonal.
 template <class Scalar>
-void assemble(const std::vector<PanelGeometry>& p, const std::vector<Image>& images, const std::vector<ParityClass>& classes,
-              const GreenFunction& g, std::vector<Eigen::Matrix<Scalar, -1, -1>>& K, std::vector<Eigen::Matrix<Scalar, -1, -1>>& S) {
+void assemble(const std::vector<PanelGeometry>& p, std::size_t nb, const std::vector<Image>& images,
+              const std::vector<ParityClass>& classes, const GreenFunction& g, std::vector<Eigen::Matrix<Scalar, -1, -1>>& K,
+              std::vector<Eigen::Matrix<Scalar, -1, -1>>& S) {
   const auto n = static_cast<Eigen::Index>(p.size());
   const std::size_t nc = classes.size();
   K.assign(nc, Eigen::Matrix<Scalar, -1, -1>::Zero(n, n));
@@ -77,6 +82,7 @@ void assemble(const std::vector<PanelGeometry>& p, const std::vector<Image>& ima
           kn = p[i].normal.cast<std::complex<double>>().dot(f.grad);  // dot() conjugates its left side: n real
           phi = f.phi;
         }
+        if (static_cast<std::size_t>(i) >= nb) kn = phi + (self ? 2.0 * kPi / g.free_surface_nu() : 0.0);
         for (std::size_t c = 0; c < nc; ++c) {
           const double w = weight(im, classes[c].ex, classes[c].ey);
           K[c](i, j) += w * kn;
@@ -108,6 +114,7 @@ Eigen::MatrixXcd solve(const Eigen::Matrix<Scalar, -1, -1>& K, const Eigen::Matr
 }
 
 /// The incident waves of unit amplitude (WAMIT: phi_0 = i g / omega e^{Kz} e^{-iK (x cos b + y sin b)},
+/// in depth h cosh K(z + h) / cosh Kh for e^{Kz}, K tanh Kh = omega^2 / g;
 /// the elevation e^{i omega t} at the origin, travelling towards b) at the centroids of one image
 /// of the panels (column per heading): phi_0 and d phi_0 / dn.
 struct Incident {
@@ -117,17 +124,28 @@ struct Incident {
 Incident incident_waves(const IncidentWaves& w, const Image& im, const std::vector<PanelGeometry>& p) {
   const auto n = static_cast<Eigen::Index>(p.size());
   const auto nh = static_cast<Eigen::Index>(w.headings_rad.size());
-  const double K = w.omega * w.omega / w.gravity;
+  const double nu = w.omega * w.omega / w.gravity, d = w.depth;
+  const bool finite = std::isfinite(d);
+  const double K = finite ? propagating_wavenumber(nu, d) : nu;
   Incident in{Eigen::MatrixXcd(n, nh), Eigen::MatrixXcd(n, nh)};
   const std::complex<double> I(0.0, 1.0);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Vec3 x(im.sx * p[i].centroid.x(), im.sy * p[i].centroid.y(), p[i].centroid.z());
     const Vec3 nn(im.sx * p[i].normal.x(), im.sy * p[i].normal.y(), p[i].normal.z());
+    // cosh K(z + h) / cosh Kh = e^{Kz} (1 + e^{-2K(z + h)}) / (1 + e^{-2Kh}) and its z derivative over K
+    // (the sinh ratio), without overflow; e^{Kz} in deep water.
+    double vert = std::exp(K * x.z()), dvert = vert;
+    if (finite) {
+      const double a = std::exp(-2.0 * K * (x.z() + d)), b = 1.0 + std::exp(-2.0 * K * d);
+      dvert = vert * (1.0 - a) / b;
+      vert = vert * (1.0 + a) / b;
+    }
     for (Eigen::Index h = 0; h < nh; ++h) {
       const double b = w.headings_rad[static_cast<std::size_t>(h)], c = std::cos(b), sn = std::sin(b);
-      const std::complex<double> phi0 = I * (w.gravity / w.omega) * std::exp(K * x.z()) * std::exp(-I * K * (x.x() * c + x.y() * sn));
+      const std::complex<double> e = I * (w.gravity / w.omega) * std::exp(-I * K * (x.x() * c + x.y() * sn));
+      const std::complex<double> phi0 = e * vert;
       in.phi(i, h) = phi0;
-      in.dn(i, h) = phi0 * (-I * K * c * nn.x() - I * K * sn * nn.y() + K * nn.z());
+      in.dn(i, h) = phi0 * (-I * K * c * nn.x() - I * K * sn * nn.y()) + e * K * dvert * nn.z();
     }
   }
   return in;
@@ -181,6 +199,34 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
     if (q.n >= 3 && q.area > 0.0) p.push_back(q), given.push_back(x);
   }
   if (p.empty()) throw InputError((mesh.source.empty() ? std::string("mesh") : mesh.source) + ": no wetted panel to solve for");
+  const std::size_t nb = p.size();
+  // The irregular frequencies (John 1950) are the eigenvalues of the interior problem of the
+  // sources' potential: Laplace's equation inside the body, phi = 0 on its wetted surface, dphi/dz
+  // = nu phi on the interior free surface. With sources sigma also on that lid, the condition there
+  // is replaced by dphi/dz = -nu phi (from below), whose interior problem has none (Green's
+  // identity: int |grad phi|^2 = -nu int_lid phi^2), and the exterior problem is unchanged. On
+  // the lid dphi/dz - nu phi = 4 pi sigma (the sources' jump: G satisfies the free-surface
+  // condition off the source, its 1/r + 1/r' = 2/r there), so the lid's equation is
+  // phi + (2 pi / nu) sigma = 0. (A Dirichlet lid, phi = 0, also removes them but leaves the
+  // interior potential discontinuous at the waterline, and its sources singular there.)
+  if (opt.irregular_lid) {
+    if (!(g.free_surface_nu() > 0.0))
+      throw InputError("panel solve (" + g.name() + "): the irregular-frequency lid needs a finite frequency (the wave Green function)");
+    // The mesh's own lid panels (in the symmetry used), or a lid generated from the waterline.
+    PanelMesh own = mesh;
+    own.panels.clear();
+    for (const Panel& x : mesh.panels)
+      if (is_lid_panel(x)) own.panels.push_back(x);
+    if (!own.panels.empty() && (mesh.symmetric_x != wet.symmetric_x || mesh.symmetric_y != wet.symmetric_y)) {
+      own = unfold_symmetry(own);
+      own.symmetric_x = own.symmetric_y = false;
+    }
+    const PanelMesh lid = own.panels.empty() ? waterline_lid(wet) : own;
+    for (const Panel& x : lid.panels) {
+      PanelGeometry q = panel_geometry(x);
+      if (q.n >= 3 && q.area > 0.0) p.push_back(q), given.push_back(x);
+    }
+  }
   std::vector<Image> images;
   for (int sy : {1, -1})
     for (int sx : {1, -1}) {
@@ -195,12 +241,13 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
     }
   const auto n = static_cast<Eigen::Index>(p.size());
   Eigen::MatrixXd normals(n, 6);  // the generalised normals (n, (x - x_ref) x n)
-  for (Eigen::Index i = 0; i < n; ++i) {
+  normals.setZero();  // the lid's rows stay zero: phi = 0 there in every problem
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(nb); ++i) {
     normals.block<1, 3>(i, 0) = p[i].normal.transpose();
     normals.block<1, 3>(i, 3) = (p[i].centroid - opt.reference).cross(p[i].normal).transpose();
   }
   RigidModeSolution s;
-  s.panels = p.size() * images.size();
+  s.panels = nb * images.size();
   s.potential.resize(n, 6);
   // The incident waves at each image of each panel, and the scattered potential there (summed
   // over the classes).
@@ -210,6 +257,10 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
   std::vector<Eigen::MatrixXcd> scattered;
   for (const Image& im : images) {
     incident.push_back(waves ? incident_waves(*waves, im, p) : Incident{});
+    if (waves) {
+      incident.back().phi.bottomRows(n - static_cast<Eigen::Index>(nb)).setZero();
+      incident.back().dn.bottomRows(n - static_cast<Eigen::Index>(nb)).setZero();
+    }
     scattered.push_back(Eigen::MatrixXcd::Zero(n, nh));
   }
   // The parity classes of the modes (one without symmetry) and their modes.
@@ -228,9 +279,9 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
   std::vector<Eigen::MatrixXd> Kr, Sr;
   std::vector<Eigen::MatrixXcd> Kc, Sc;
   if (g.real_valued()) {
-    assemble<double>(p, images, classes, g, Kr, Sr);
+    assemble<double>(p, nb, images, classes, g, Kr, Sr);
   } else {
-    assemble<std::complex<double>>(p, images, classes, g, Kc, Sc);
+    assemble<std::complex<double>>(p, nb, images, classes, g, Kc, Sc);
   }
   // One solve per parity class.
   for (std::size_t ci = 0; ci < classes.size(); ++ci) {
@@ -265,11 +316,12 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
       s.pressure_integral(a, b) = -opt.density * static_cast<double>(images.size()) * sum;
       s.added_mass(a, b) = s.pressure_integral(a, b).real();
     }
+  s.potential.conservativeResize(static_cast<Eigen::Index>(nb), 6);  // the body's panels only
   return s;
 }
 
-Mat6 limit_added_mass(const PanelMesh& mesh, FreeSurface fs, const RigidModeOptions& opt) {
-  return solve_rigid_modes(mesh, RankineGreenFunction(fs), opt).added_mass;
+Mat6 limit_added_mass(const PanelMesh& mesh, FreeSurface fs, const RigidModeOptions& opt, double depth) {
+  return solve_rigid_modes(mesh, RankineGreenFunction(fs, 5.0, depth), opt).added_mass;
 }
 
 }  // namespace fowt::panel

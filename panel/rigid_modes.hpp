@@ -4,8 +4,10 @@
 /// the mode's (n, (x - x_ref) x n), solved densely (Eigen PartialPivLU, one factorisation for the
 /// six right-hand sides); the influence matrix is filled in parallel over its rows (OpenMP). The
 /// added mass A_ij = -rho integral phi_j n_i dS (n out of the body). Lid panels (z = 0 everywhere)
-/// are left out; the mesh's planes of symmetry are unfolded.
+/// are left out of the wetted surface, and used (or generated) with `irregular_lid`; the mesh's
+/// planes of symmetry are used when the reference point is on them, else unfolded.
 #include <complex>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -19,6 +21,11 @@ namespace fowt::panel {
 struct RigidModeOptions {
   double density = 1025.0;           ///< rho [kg/m^3]
   Vec3 reference = Vec3::Zero();     ///< the point the rotations are about (WAMIT: the body origin)
+  /// Remove the irregular frequencies (WAMIT's IRR = 1): sources also on the interior free surface
+  /// (the mesh's own lid panels at z = 0, or waterline_lid.hpp's), whose potential is made zero
+  /// there (the extended boundary integral equations, Lee, Newman & Zhu 1996): the interior
+  /// Dirichlet problem that has the irregular frequencies as its eigenvalues then has none.
+  bool irregular_lid = false;
 };
 
 using Mat6c = Eigen::Matrix<std::complex<double>, 6, 6>;
@@ -37,11 +44,14 @@ struct RigidModeSolution {
 };
 
 /// The incident regular waves of the diffraction problem (with the wave Green function of
-/// K = omega^2 / g): unit amplitude at the origin, travelling towards each heading (WAMIT's BETA).
+/// K = omega^2 / g, of the same depth): unit amplitude at the origin, travelling towards each heading (WAMIT's BETA).
 struct IncidentWaves {
   double omega = 1.0;    ///< [rad/s]
   double gravity = 9.80665;
   std::vector<double> headings_rad;
+  /// The water depth [m] (infinity: deep water): phi_0 carries cosh k(z + h) / cosh kh, k the
+  /// propagating wavenumber of omega^2 / g = k tanh kh (dispersion.hpp).
+  double depth = std::numeric_limits<double>::infinity();
 };
 
 /// The six modes' potentials and the added mass with the Green function g; with `waves`, also the
@@ -52,6 +62,8 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
                                     const IncidentWaves* waves = nullptr);
 
 /// The added mass at a Rankine limit (zero or infinite frequency) or in an unbounded fluid.
-Mat6 limit_added_mass(const PanelMesh& mesh, FreeSurface fs, const RigidModeOptions& opt = {});
+/// `depth`: finite only for the infinite-frequency limit (green_function.hpp).
+Mat6 limit_added_mass(const PanelMesh& mesh, FreeSurface fs, const RigidModeOptions& opt = {},
+                      double depth = std::numeric_limits<double>::infinity());
 
 }  // namespace fowt::panel
