@@ -187,9 +187,16 @@ RotorAero::DiscInflow RotorAero::node_inflow(const RotorKinematics& kin, const W
     const BladeFrame f = blade_frame(S, psi, def_.precone_rad);
     for (int j = 0; j < N; ++j) {
       const BladeNode& n = nodes[static_cast<std::size_t>(j)];
-      const Vec3 r = (def_.hub_radius_m + n.span_m) * f.e_s + ac_offset(f, n, kin.pitch_rad[static_cast<std::size_t>(k)]);
+      Vec3 r = (def_.hub_radius_m + n.span_m) * f.e_s + ac_offset(f, n, kin.pitch_rad[static_cast<std::size_t>(k)]);
+      Vec3 e_n = f.e_n, v_def = Vec3::Zero();
+      if (kin.deflection) {  // the elastic blade: deflected position, its rate, the flapwise slope
+        const BladeNodeDeflection& d = kin.deflection->node(k, j);
+        r += d.d_n_m * f.e_n + d.d_t_m * f.e_t;
+        v_def = d.v_n_ms * f.e_n + d.v_t_ms * f.e_t;
+        e_n = (f.e_n - d.slope_n * f.e_s).normalized();
+      }
       const Vec3 x = kin.hub_position_m + r;
-      const Vec3 v_struct = kin.hub_velocity_ms + kin.hub_omega_rads.cross(r) + omega_rot.cross(r);
+      const Vec3 v_struct = kin.hub_velocity_ms + kin.hub_omega_rads.cross(r) + omega_rot.cross(r) + v_def;
       const Vec3 v_wind = wind.velocity(t_s, x);
       Vec3 v_rel = v_wind - v_struct;
       BladeNodeOutput& o = out.node(k, j);
@@ -200,7 +207,7 @@ RotorAero::DiscInflow RotorAero::node_inflow(const RotorKinematics& kin, const W
         o.tower_disturbance_ms = tower_inflow_disturbance(def_.tower, kin.tower, x, wind, t_s);
         v_rel += o.tower_disturbance_ms;
       }
-      o.vx_ms = v_rel.dot(f.e_n);
+      o.vx_ms = v_rel.dot(e_n);
       o.vy_ms = -v_rel.dot(f.e_t);
       if (k == 0 && j == N - 1) disc.r_tip_blade1_m = local_radius(r, xs);
     }
@@ -425,7 +432,8 @@ void RotorAero::integrate_loads(const RotorKinematics& kin, RotorAeroOutput& out
       o.ft_Nm = q * n.chord_m * ct;
       o.mp_Nmm = q * n.chord_m * n.chord_m * o.cm;
       const double wj = weight_m_[static_cast<std::size_t>(j)];
-      const Vec3 fvec = wj * (o.fn_Nm * f.e_n + o.ft_Nm * f.e_t);
+      const Vec3 e_n = kin.deflection ? Vec3((f.e_n - kin.deflection->node(k, j).slope_n * f.e_s).normalized()) : f.e_n;
+      const Vec3 fvec = wj * (o.fn_Nm * e_n + o.ft_Nm * f.e_t);
       const Vec3 mvec = wj * o.mp_Nmm * f.e_s;
       total.force_N += fvec;
       total.moment_Nm += r.cross(fvec) + mvec;

@@ -25,6 +25,7 @@
 
 #include "aero/airfoil_polar.hpp"
 #include "aero/beddoes_leishman.hpp"
+#include "aero/blade_deflection.hpp"
 #include "aero/bem_element.hpp"
 #include "aero/blade_definition.hpp"
 #include "aero/dynamic_inflow.hpp"
@@ -66,6 +67,9 @@ struct RotorKinematics {
   double rotor_speed_rads = 0.0;             ///< about +x_s [rad/s]
   std::array<double, kMaxBlades> pitch_rad{};///< per blade, + to feather [rad]
   TowerAxis tower;                           ///< the tower's current axis (only read with tower influence on)
+  /// The elastic blades' deflection at the nodes (blade_deflection.hpp), not owned; null: rigid
+  /// blades. Sized for this rotor (n_blades x the blade's nodes) when set.
+  const BladeDeflection* deflection = nullptr;
 
   void set_collective_pitch(double pitch_rad_all) { pitch_rad.fill(pitch_rad_all); }
   bool operator==(const RotorKinematics&) const = default;

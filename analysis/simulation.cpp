@@ -65,6 +65,7 @@ Simulation::Simulation(const SystemDefinition& def) {
     const DynamicState s = initial_state();
     platform_->settle(s.q, s.v);
   }
+  if (platform_->n_blade_dofs() > 0) relax_blades();
   lap(setup_.equilibrium_s);
   std::vector<std::string> names = def_.out.channels.empty() ? default_channel_names(*platform_) : def_.out.channels;
   channels_ = select_channels(*platform_, names, "outputs.channels");
@@ -150,6 +151,11 @@ DynamicState Simulation::initial_state() const {
     s.q(platform_->rotor_pos_index()) = 0.0;
     s.v(platform_->rotor_vel_index()) = start_rotor_speed_rads_;
   }
+  if (platform_ && platform_->n_blade_dofs() > 0) {  // elastic blades: at rest, deflected as relax_blades found
+    const int nb = platform_->n_blade_dofs(), ib = platform_->blade_vel_index();
+    s.q.segment(ib + 1, nb) = blade_q0_.size() == nb ? blade_q0_ : VecX::Zero(nb);
+    s.v.segment(ib, nb).setZero();
+  }
   s.a = VecX::Zero(s.v.size());
   if (nt > 0 && !q_equilibrium_) {
     // The first fore-aft and side-side modes carry the initial tower-top deflection (ElastoDyn's
@@ -168,6 +174,25 @@ DynamicState Simulation::initial_state() const {
     }
   }
   return s;
+}
+
+void Simulation::relax_blades() {
+  // The blades' modal coordinates at the start: the static deflection under the start's loads
+  // (aerodynamic, gravity at the start azimuth, centrifugal), K_bb q = F_b(q) by a few Newton
+  // steps on the blade rows (the aerodynamic loads follow the deflection: the flapwise slope, the
+  // element positions), so the run does not begin with the blades released from straight.
+  const int nb = platform_->n_blade_dofs(), ib = platform_->blade_vel_index();
+  blade_q0_ = VecX::Zero(nb);
+  for (int it = 0; it < 8; ++it) {
+    const DynamicState s = initial_state();
+    platform_->evaluate(0.0, s.q, s.v, M_, F_);
+    MatX C, K;
+    platform_->tangent(0.0, s.q, s.v, C, K);
+    const VecX dq = K.block(ib, ib, nb, nb).partialPivLu().solve(F_.segment(ib, nb));
+    if (!dq.allFinite()) throw NumericalError("elastic blades: singular blade stiffness at the start");
+    blade_q0_ += dq;
+    if (dq.cwiseAbs().maxCoeff() < 1e-6) break;
+  }
 }
 
 void Simulation::write_row(OutputSink& sink, const DynamicState& s, std::vector<double>& row) {

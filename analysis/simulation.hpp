@@ -154,6 +154,10 @@ class Simulation {
   std::unique_ptr<ControlLoop> control_;
   std::optional<SteadyOperatingPoint> start_op_;
   std::optional<VecX> q_equilibrium_;
+  /// Elastic blades: their modal coordinates at the start, quasi-static under the start's loads
+  /// (relax_blades; empty: zero).
+  VecX blade_q0_;
+  void relax_blades();
   double start_rotor_speed_rads_ = 0.0;
   std::optional<double> torque_override_;
   std::optional<BladePitch> pitch_override_;

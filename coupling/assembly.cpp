@@ -161,9 +161,12 @@ System build_system(const SystemDefinition& def, const BuildOptions& options) {
   if (def.rotor) {
     if (!tower_module) throw InputError("rotor: needs a `tower` section to stand on");
     auto rotor = std::make_shared<const aero::RotorAero>(def.rotor->rotor);
-    p.add(std::make_unique<RotorModule>(
-        std::make_shared<RotorCoupling>(rotor, def.rotor->drivetrain, wind ? wind : std::make_shared<const aero::StillAir>()),
-        *tower_module));
+    auto coupling =
+        std::make_shared<RotorCoupling>(rotor, def.rotor->drivetrain, wind ? wind : std::make_shared<const aero::StillAir>());
+    if (def.rotor->elastic_blades)
+      coupling->set_elastic_blades(
+          std::make_shared<const ElasticBlades>(*def.rotor->elastic_blades, def.rotor->rotor, def.sea.gravity_ms2));
+    p.add(std::make_unique<RotorModule>(std::move(coupling), *tower_module));
     sys.controller = control::make_controller(def.rotor->controller);
   }
   // Windage: the above-water hull and topsides in the same wind as the rotor (not ramped), above

@@ -117,6 +117,8 @@ std::vector<std::string> default_channel_names(const FloatingPlatform& sys) {
   if (sys.rotor())
     for (const char* t : {"RotSpeed", "GenSpeed", "BldPitch1", "GenTq", "GenPwr", "RotThrust", "RotTorq", "RtAeroCp", "RtVAvgxh"})
       n.push_back(t);
+  if (sys.n_blade_dofs() > 0)  // elastic blades
+    for (const char* t : {"OoPDefl1", "IPDefl1", "RootMyc1", "RootMxc1"}) n.push_back(t);
   for (const auto& m : sys.modules()) m->add_default_channels(n);
   return n;
 }

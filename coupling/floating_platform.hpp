@@ -90,6 +90,9 @@ class FloatingPlatform : public SecondOrderSystem {
   int n_rotor() const { return rotor_ ? 1 : 0; }
   int rotor_pos_index() const { return 7 + n_tower(); }
   int rotor_vel_index() const { return 6 + n_tower(); }
+  /// The elastic blades' DOFs (0: rigid blades), after the azimuth: flap 1, flap 2, edge 1 per blade.
+  int n_blade_dofs() const { return rotor_ ? rotor_->n_blade_dofs() : 0; }
+  int blade_vel_index() const { return rotor_vel_index() + 1; }
   const hydro::WaveDrift* wave_drift() const { return drift_; }
   FloodingCoupling* flooding() { return flooding_; }
   const FloodingCoupling* flooding() const { return flooding_; }

@@ -14,15 +14,27 @@ void RotorModule::evaluate(const LoadState& s, MatX& M, VecX& F, PlatformSnapsho
   const double lf = s.load_fraction;
   VecX F_without_rotor;
   if (lf != 1.0) F_without_rotor = F;
-  rotor_->add_forces(s.t_s, s.body, tower, tower_->eta(s.q), tower_->eta_dot(s.v), s.q(ip), s.v(iv), F, ie, iv,
-                     out.rotor);
+  if (rotor_->n_blade_dofs() > 0) {  // elastic blades: their DOFs follow the azimuth
+    const int ib = iv + 1;
+    rotor_->add_forces(s.t_s, s.body, tower, tower_->eta(s.q), tower_->eta_dot(s.v), s.q(ip), s.v(iv), F, ie, iv,
+                       out.rotor, s.q.data() + ib + 1, s.v.data() + ib, ib);
+    rotor_->add_blade_mass(s.body, tower, tower_->eta(s.q), out.rotor, M, ie, iv, ib);
+  } else {
+    rotor_->add_forces(s.t_s, s.body, tower, tower_->eta(s.q), tower_->eta_dot(s.v), s.q(ip), s.v(iv), F, ie, iv,
+                       out.rotor);
+  }
   if (lf != 1.0) F = F_without_rotor + lf * (F - F_without_rotor);
 }
 
 void RotorModule::add_tangent(const LoadState& s, MatX& C, MatX& K) const {
-  (void)K;
   const int iv = dof_offset();
   C(iv, iv) += rotor_->brake_damping(s.v(iv));
+  if (rotor_->n_blade_dofs() > 0) {
+    const TowerCoupling& tower = tower_->tower();
+    const aero::RotorKinematics kin = rotor_->kinematics(s.body, tower, tower_->eta(s.q), tower_->eta_dot(s.v),
+                                                         s.q(iv + 1), s.v(iv), rotor_->pitch_rad());
+    rotor_->add_blade_tangent(kin, C, K, iv + 1);
+  }
   // The gyroscopic moment of the spin on the shaft frame, M = -w x h = [h]x w with
   // h = Jc Omega x_s (RotorCoupling::add_forces) and w = omega + R Phi_rot,top eta_dot the shaft
   // frame's angular velocity: on the platform's rotation rows and, through Phi_rot,top^T R^T, on

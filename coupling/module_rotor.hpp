@@ -18,7 +18,8 @@ class RotorModule final : public LoadModule {
 
   LoadStage stage() const override { return LoadStage::rotor; }
   std::string name() const override { return "rotor"; }
-  int n_dofs() const override { return 1; }
+  /// The azimuth, then (elastic blades) flap 1, flap 2, edge 1 of each blade.
+  int n_dofs() const override { return 1 + rotor_->n_blade_dofs(); }
   void prepare_output(PlatformSnapshot& out) const override;
   void evaluate(const LoadState& s, MatX& M, VecX& F, PlatformSnapshot& out) override;
   /// The shaft brake is stiff (regularised Coulomb friction): its damping goes into the Jacobian,

@@ -50,7 +50,33 @@ void add_rotor_channels(const FloatingPlatform& sys, std::vector<Channel>& c) {
   add(c, r, "RtTSR", "-", [](const RotorCoupling&, const RotorSnapshot& s) { return s.aero.tsr; });
   add(c, r, "RtSkew", "deg", [](const RotorCoupling&, const RotorSnapshot& s) { return kRadToDeg * s.aero.skew_rad; });
   const int nb = r->rotor().definition().n_blades;
-  for (int k = 0; k < nb; ++k) {
+  if (r->elastic_blades()) {
+    // ElastoDyn's root moments of the elastic blade (aerodynamic + gravity + inertial: the modal
+    // accelerations from the state's) and its tip deflections in the coned frame.
+    const int ib = sys.blade_vel_index();
+    for (int k = 0; k < nb; ++k) {
+      const std::string b = std::to_string(k + 1);
+      const std::size_t K = static_cast<std::size_t>(k);
+      c.push_back({{"RootMyc" + b, "kN-m"}, [K, ib](const PlatformSnapshot& s, const VecX& a) {
+                     const ElasticBladeSnapshot& e = s.rotor.blades;
+                     const double qdd = a.size() > ib + 3 * static_cast<int>(K) + 2 ? e.myc_per_qdd[K].dot(a.segment<3>(ib + 3 * static_cast<int>(K))) : 0.0;
+                     return 1e-3 * (e.root_myc_Nm[K] + qdd);
+                   }});
+      c.push_back({{"RootMxc" + b, "kN-m"}, [K, ib](const PlatformSnapshot& s, const VecX& a) {
+                     const ElasticBladeSnapshot& e = s.rotor.blades;
+                     const double qdd = a.size() > ib + 3 * static_cast<int>(K) + 2 ? e.mxc_per_qdd[K].dot(a.segment<3>(ib + 3 * static_cast<int>(K))) : 0.0;
+                     return 1e-3 * (e.root_mxc_Nm[K] + qdd);
+                   }});
+      add(c, r, "OoPDefl" + b, "m", [K](const RotorCoupling&, const RotorSnapshot& s) { return s.blades.oop_tip_m[K]; });
+      add(c, r, "IPDefl" + b, "m", [K](const RotorCoupling&, const RotorSnapshot& s) { return s.blades.ip_tip_m[K]; });
+      add(c, r, "TipDxc" + b, "m", [K](const RotorCoupling&, const RotorSnapshot& s) { return s.blades.oop_tip_m[K]; });
+      add(c, r, "TipDyc" + b, "m", [K](const RotorCoupling&, const RotorSnapshot& s) { return s.blades.ip_tip_m[K]; });
+      const char* dof[3] = {"Flap1", "Flap2", "Edge1"};
+      for (int i = 0; i < 3; ++i)  // the modal coordinates (fowtsim's names: tip deflection of the mode)
+        add(c, r, std::string("Bld") + b + dof[i], "m", [K, i](const RotorCoupling&, const RotorSnapshot& s) { return s.blades.q[K](i); });
+    }
+  }
+  for (int k = 0; k < nb && !r->elastic_blades(); ++k) {
     add(c, r, "RootMyc" + std::to_string(k + 1), "kN-m",
         [k](const RotorCoupling&, const RotorSnapshot& s) { return 1e-3 * s.aero.root_oop_moment_Nm[static_cast<std::size_t>(k)]; });
     add(c, r, "RootMxc" + std::to_string(k + 1), "kN-m",

@@ -70,8 +70,15 @@ void RotorCoupling::add_mass(const Mat3& R, const TowerCoupling& tower, MatX& M,
 
 void RotorCoupling::add_forces(double t_s, const RigidMotion& body, const TowerCoupling& tower,
                                const Eigen::Ref<const VecX>& eta, const Eigen::Ref<const VecX>& eta_dot, double azimuth,
-                               double rotor_speed, VecX& F, int i_eta, int i_psi, RotorSnapshot& s) const {
+                               double rotor_speed, VecX& F, int i_eta, int i_psi, RotorSnapshot& s, const double* q_b,
+                               const double* v_b, int i_b) const {
   s.kin = kinematics(body, tower, eta, eta_dot, azimuth, rotor_speed, pitch_rad_);
+  const bool elastic = blades_ && q_b && v_b;
+  const int nb = elastic ? blades_->n_dofs() : 0;
+  if (elastic) {
+    blades_->deflect(s.kin, Eigen::Map<const VecX>(q_b, nb), Eigen::Map<const VecX>(v_b, nb), deflection_);
+    s.kin.deflection = &deflection_;
+  }
   // Held induction: solved at the first evaluation at this time, held at the next ones.
   const bool held = hold_induction_ && t_s == induction_t_s_ && s.aero.holds_solution;
   if (hold_induction_) induction_t_s_ = t_s;
@@ -99,6 +106,14 @@ void RotorCoupling::add_forces(double t_s, const RigidMotion& body, const TowerC
   // aerodynamic moment and the generator torque is internal to the drivetrain DOF: its virtual work
   // is -N Q_gen dpsi only (stator and rotor reactions cancel on the nacelle).
   const double q_gen_lss = drive_.gearbox_ratio * gen_torque_Nm_;
+  double q_blades = 0.0;  // the elastic blades' reaction torque on the shaft
+  if (elastic) {
+    blades_->evaluate(s.kin, s.aero, Eigen::Map<const VecX>(q_b, nb), Eigen::Map<const VecX>(v_b, nb), terms_, s.blades);
+    w.force_N += terms_.on_hub.force_N;
+    w.moment_Nm += terms_.on_hub.moment_Nm;
+    q_blades = terms_.on_hub.moment_Nm.dot(xs);
+    F.segment(i_b, nb) += terms_.F_b;
+  }
   s.on_structure = w;
 
   // Platform rows: about the reference point.
@@ -116,6 +131,7 @@ void RotorCoupling::add_forces(double t_s, const RigidMotion& body, const TowerC
   }
   // Drivetrain: aerodynamic torque against the generator's and the brake's (low-speed shaft).
   F(i_psi) += s.aero.torque_Nm - q_gen_lss + brake_torque_lss(rotor_speed);
+  if (elastic) F(i_psi) += q_blades;
   s.tower_drag = Wrench{};
   if (rotor_->definition().tower.drag) add_tower_drag(t_s, body, tower, eta, eta_dot, F, i_eta, s);
   if (drive_.nacelle_cd_area_m2 > 0.0) add_nacelle_drag(t_s, body, tower, F, i_eta, s);
@@ -190,6 +206,59 @@ void RotorCoupling::add_tower_drag(double t_s, const RigidMotion& body, const To
       const Wrench half{0.5 * (R.transpose() * f), Vec3::Zero()};
       F.segment(i_eta, nm) += tw.generalised_force(e, half) + tw.generalised_force(e + 1, half);
     }
+  }
+}
+
+void RotorCoupling::set_elastic_blades(std::shared_ptr<const ElasticBlades> b) {
+  blades_ = std::move(b);
+  if (blades_) {
+    deflection_ = blades_->make_deflection();
+    terms_ = blades_->make_terms();
+  }
+}
+
+void RotorCoupling::add_blade_mass(const RigidMotion& body, const TowerCoupling& tower, const Eigen::Ref<const VecX>& eta,
+                                   const RotorSnapshot& snap, MatX& M, int i_eta, int i_psi, int i_b) const {
+  if (!blades_) return;
+  const int nb = blades_->n_dofs();
+  M.block(i_b, i_b, nb, nb) += terms_.M_bb;
+  const Vec3 apex = snap.kin.hub_position_m, xs = snap.kin.shaft_orientation.col(0);
+  const Vec3 lever = apex - body.position_m;
+  const structure::FlexibleTower& tw = tower.tower();
+  const int top = tw.top_node(), nm = tw.n_modes();
+  const Mat3& R = body.orientation;
+  Vec3 top_pos = body.position_m;
+  if (nm > 0) top_pos += R * (tw.base_m() + tw.node_offset_m(top) + tw.node_deflection(top, eta).head<3>());
+  for (int c = 0; c < nb; ++c) {
+    const Vec3 S = terms_.S.col(c), H = terms_.H.col(c);
+    const Vec3 Hp = H + lever.cross(S);  // about the platform's reference point
+    const int j = i_b + c;
+    for (int a = 0; a < 3; ++a) {
+      M(a, j) += S(a);
+      M(j, a) += S(a);
+      M(3 + a, j) += Hp(a);
+      M(j, 3 + a) += Hp(a);
+    }
+    const double mpsi = xs.dot(H);
+    M(i_psi, j) += mpsi;
+    M(j, i_psi) += mpsi;
+    if (nm > 0) {
+      const Vec3 Ht = H + (apex - top_pos).cross(S);  // about the tower top
+      for (int m = 0; m < nm; ++m) {
+        const Vec6 phi = tw.mode_shape_at(top, m);
+        const double v = (R * phi.head<3>()).dot(S) + (R * phi.tail<3>()).dot(Ht);
+        M(i_eta + m, j) += v;
+        M(j, i_eta + m) += v;
+      }
+    }
+  }
+}
+
+void RotorCoupling::add_blade_tangent(const aero::RotorKinematics& kin, MatX& C, MatX& K, int i_b) const {
+  if (!blades_) return;
+  for (int k = 0; k < blades_->n_blades(); ++k) {
+    K.block<3, 3>(i_b + 3 * k, i_b + 3 * k) += blades_->stiffness(kin, k);
+    C.block<3, 3>(i_b + 3 * k, i_b + 3 * k) += blades_->damping();
   }
 }
 

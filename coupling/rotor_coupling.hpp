@@ -29,6 +29,7 @@
 #include "aero/wind_field.hpp"
 #include "core/rigid_motion.hpp"
 #include "core/state_archive.hpp"
+#include "coupling/elastic_blades.hpp"
 #include "coupling/tower_coupling.hpp"
 
 namespace fowt::coupling {
@@ -69,6 +70,7 @@ struct RotorSnapshot {
   aero::RotorAeroOutput aero;
   Wrench on_structure;            ///< what the rotor puts on the tower top, at the apex, global (aero + gyroscopic)
   Wrench tower_drag;              ///< the wind's drag on the tower and the nacelle (tower_influence.drag, nacelle_drag), about the platform reference point, global
+  ElasticBladeSnapshot blades;    ///< elastic blades only (n_blades 0 otherwise)
   bool operator==(const RotorSnapshot&) const = default;
 };
 
@@ -104,10 +106,26 @@ class RotorCoupling {
   /// tower modes (from `i_eta`).
   void add_mass(const Mat3& R, const TowerCoupling& tower, MatX& M, int i_eta, int i_psi) const;
 
-  /// Aerodynamic, gyroscopic and drivetrain forces; fills `snap`.
+  /// Aerodynamic, gyroscopic and drivetrain forces; fills `snap`. With elastic blades, `q_b`, `v_b`
+  /// (n_blade_dofs() entries each) are their modal coordinates and rates, their DOFs from velocity
+  /// index `i_b`: the BEM sees the deflected, moving blades, the blade rows get their forces and
+  /// the hub the blades' reaction (elastic_blades.hpp). Without them (null) the blades are
+  /// evaluated undeflected and their rows are left alone (the linearisation's rotor forces).
   void add_forces(double t_s, const RigidMotion& body, const TowerCoupling& tower, const Eigen::Ref<const VecX>& eta,
                   const Eigen::Ref<const VecX>& eta_dot, double azimuth, double rotor_speed, VecX& F, int i_eta,
-                  int i_psi, RotorSnapshot& snap) const;
+                  int i_psi, RotorSnapshot& snap, const double* q_b = nullptr, const double* v_b = nullptr,
+                  int i_b = -1) const;
+
+  /// The elastic blades (null: rigid), set by the builder before the rotor is added to a platform.
+  void set_elastic_blades(std::shared_ptr<const ElasticBlades> b);
+  const ElasticBlades* elastic_blades() const { return blades_.get(); }
+  int n_blade_dofs() const { return blades_ ? blades_->n_dofs() : 0; }
+  /// The blades' mass terms (their own and their coupling with the platform, the tower modes and
+  /// the azimuth) at the last add_forces with blade DOFs (its kinematics in `snap`).
+  void add_blade_mass(const RigidMotion& body, const TowerCoupling& tower, const Eigen::Ref<const VecX>& eta,
+                      const RotorSnapshot& snap, MatX& M, int i_eta, int i_psi, int i_b) const;
+  /// The blades' stiffness and structural damping on their rows (the Newton tangent).
+  void add_blade_tangent(const aero::RotorKinematics& kin, MatX& C, MatX& K, int i_b) const;
 
   /// After an accepted step: commits the rotor's unsteady aerodynamic states (dynamic inflow,
   /// dynamic stall) that the last evaluation, `snap.aero`, integrated to its time (no-op when
@@ -166,6 +184,11 @@ class RotorCoupling {
   // Held induction: on, and the time of the last evaluation that solved the induction (NaN: none).
   bool hold_induction_ = false;
   mutable double induction_t_s_ = std::numeric_limits<double>::quiet_NaN();
+  // Elastic blades: the model, and the scratch of the last evaluation (the BEM's kinematics point
+  // to the deflection).
+  std::shared_ptr<const ElasticBlades> blades_;
+  mutable aero::BladeDeflection deflection_;
+  mutable ElasticBladeTerms terms_;
 };
 
 }  // namespace fowt::coupling

@@ -99,6 +99,8 @@ struct RotorSetup {
   /// `rotor.shutdown`: the controller wrapped in a ShutdownController (a grid loss or a scheduled
   /// stop: feather at a rate, torque off, IEC 61400-1 DLC 2.x / 5.1); none = never.
   std::optional<control::ShutdownParams> shutdown;
+  /// `rotor.blades: {model: elastic}`: ElastoDyn's modal blades (coupling/elastic_blades.hpp); none = rigid.
+  std::optional<ElasticBladesDefinition> elastic_blades;
   bool operator==(const RotorSetup&) const = default;
 };
 

@@ -11,6 +11,8 @@
 #include "io/aerodyn_airfoil.hpp"
 #include "io/aerodyn_blade.hpp"
 #include "io/case_sections.hpp"
+#include "io/elastodyn_blade.hpp"
+#include "io/elastodyn_blade_modal.hpp"
 #include "io/input_files.hpp"
 #include "structure/tower.hpp"
 
@@ -184,7 +186,7 @@ control::ControllerDefinition read_controller(const Node& c, int n_blades) {
 
 void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optional<structure::RnaInput>& rna) {
   n.allow_only({"blade", "airfoils", "n_blades", "hub_radius", "precone_deg", "shaft_tilt_deg", "apex", "air_density",
-                "bem", "tower_influence", "nacelle_drag", "drivetrain", "controller", "initial", "shutdown"});
+                "bem", "tower_influence", "nacelle_drag", "drivetrain", "controller", "initial", "shutdown", "blades"});
   coupling::RotorSetup rs;
   aero::RotorDefinition& def = rs.rotor;
   // Geometry defaults from the tower's RNA in ElastoDyn terms, when given there (one source).
@@ -228,6 +230,35 @@ void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optio
     }
   } else {
     n.error_at("blade", "missing: the AeroDyn blade file");
+  }
+
+  // rotor.blades: rigid (the default) or ElastoDyn's modal blades from its blade file.
+  if (auto b = n.optional_child("blades")) {
+    b->allow_only({"model", "blade_file", "n_nodes", "tip_mass"});
+    const std::string model = b->text("model", "rigid");
+    if (model != "rigid" && model != "elastic") {
+      b->error_at("model", "expected rigid or elastic, got '" + model + "'");
+    } else if (model == "elastic") {
+      std::string path;
+      if (b->has("blade_file")) path = b->relative_to_file(b->text("blade_file"));
+      else if (rna && !rna->blade_file.empty()) path = rna->blade_file;
+      const int n_nodes = static_cast<int>(b->integer("n_nodes", 50));
+      if (n_nodes < 2 || n_nodes > 1000) b->error_at("n_nodes", "expected 2 .. 1000 structural nodes (ElastoDyn's BldNodes)");
+      const double tip_mass = b->non_negative("tip_mass", 0.0);
+      if (path.empty()) {
+        b->error("elastic blades need ElastoDyn's blade file: give blades.blade_file, or tower.rna.elastodyn.blade_file");
+      } else if (!def.blade.nodes.empty() && n_nodes >= 2 && n_nodes <= 1000) {
+        const double tip_r = rna && rna->tip_radius_m > 0.0 ? rna->tip_radius_m : def.hub_radius_m + def.blade.nodes.back().span_m;
+        try {
+          coupling::ElasticBladesDefinition eb;
+          eb.modal = blade_modal_input(read_elastodyn_blade(path), def.hub_radius_m, tip_r, n_nodes, tip_mass);
+          (void)structure::BladeModalModel::create(eb.modal);  // its checks, with the file named
+          rs.elastic_blades = eb;
+        } catch (const InputError& e) {
+          b->error_at(b->has("blade_file") ? "blade_file" : "model", e.what());
+        }
+      }
+    }
   }
 
   // Drivetrain: rotor inertia from the RNA's blades and hub unless given.
@@ -284,6 +315,9 @@ void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optio
   if (n.errors()->empty()) {
     try {
       const aero::RotorAero check(def);
+      if (rs.elastic_blades) {
+        const coupling::ElasticBlades blades_check(*rs.elastic_blades, def, 9.81);
+      }
     } catch (const InputError& e) {
       n.error(e.what());
     }

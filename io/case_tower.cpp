@@ -32,8 +32,10 @@ structure::TipBody read_rna(const Node& r, std::optional<structure::RnaInput>& r
     in.hub_radius_m = hub_r;
     const double tip_r = ed->positive("tip_radius", 1.0);
     if (ed->has("tip_radius") && tip_r <= hub_r) ed->error_at("tip_radius", "must be above hub_radius");
+    if (ed->has("tip_radius")) in.tip_radius_m = tip_r;
     if (ed->has("blade_file")) {
       const std::string path = ed->relative_to_file(ed->text("blade_file"));
+      in.blade_file = path;
       try {
         const ElastoDynBlade b = read_elastodyn_blade(path);
         in.blade = structure::blade_mass_line(b.span_fraction, b.adjusted_mass_per_length_kgm(), hub_r, tip_r);

@@ -21,8 +21,20 @@ double same_per_blade(const DeckFile& ed, const std::string& key, int n, Context
 
 void map_elastodyn(const DeckFile& /*fst*/, const DeckFile& ed, Context& c) {
   // Degrees of freedom.
-  for (const char* k : {"FlapDOF1", "FlapDOF2", "EdgeDOF"})
-    if (ed.flag(k)) c.approximate("rigid_blades", ed.get(k), "the blades are rigid in fowtsim");
+  // The blade DOFs: flap 1, flap 2 and edge 1 together are fowtsim's elastic blades (rotor.blades);
+  // `--allow rigid_blades` keeps the blades rigid anyway.
+  const bool fl1 = ed.flag("FlapDOF1"), fl2 = ed.flag("FlapDOF2"), edg = ed.flag("EdgeDOF");
+  bool elastic = false;
+  if (fl1 || fl2 || edg) {
+    const DeckValue& first = ed.get(fl1 ? "FlapDOF1" : fl2 ? "FlapDOF2" : "EdgeDOF");
+    if (c.opt.allow.count("rigid_blades"))
+      c.approximate("rigid_blades", first, "the blades are rigid (--allow rigid_blades)");
+    else if (fl1 && fl2 && edg)
+      elastic = true;
+    else
+      c.approximate("rigid_blades", first,
+                    "fowtsim's elastic blades have flap 1, flap 2 and edge 1 together, not a subset of them: rigid blades");
+  }
   if (ed.has("PitchDOF") && ed.flag("PitchDOF")) c.refuse(ed.get("PitchDOF"), "pitch-actuator DOF not supported");
   if (ed.flag("DrTrDOF"))
     c.approximate("rigid_drivetrain", ed.get("DrTrDOF"), "the drivetrain is torsionally rigid in fowtsim");
@@ -114,7 +126,14 @@ void map_elastodyn(const DeckFile& /*fst*/, const DeckFile& ed, Context& c) {
   for (int i = 0; i < 8; ++i)
     if (ed.number(ikey[i]) != 0.0) c.out.add("simulation_initial", "    " + std::string(iname[i]) + ": " + num(ed.number(ikey[i])) + src(ed.get(ikey[i])));
   for (const char* k : {"OoPDefl", "IPDefl"})
-    if (ed.number(k) != 0.0) c.approximate("rigid_blades", ed.get(k), "an initial blade deflection is dropped with rigid blades");
+    if (ed.number(k) != 0.0) {
+      if (elastic) c.notes.push_back(ed.get(k).where() + ": the elastic blades start from their static deflection instead");
+      else c.approximate("rigid_blades", ed.get(k), "an initial blade deflection is dropped with rigid blades");
+    }
+  if (elastic) {
+    c.out.add("rotor_blades", "    model: elastic" + src(ed, ed.get("FlapDOF1").line, "FlapDOF1, FlapDOF2, EdgeDOF"));
+    c.out.add("rotor_blades", "    n_nodes: " + std::to_string(ed.integer("BldNodes")) + src(ed.get("BldNodes")));
+  }
   if (ed.number("Azimuth") != 0.0) c.refuse(ed.get("Azimuth"), "an initial azimuth other than 0 is not mapped yet");
   const double rpm = ed.number("RotSpeed");
   if (rpm < 0) ed.fail(ed.get("RotSpeed").line, "RotSpeed", "expected >= 0 rpm");

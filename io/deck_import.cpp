@@ -185,6 +185,8 @@ DeckImport import_deck(const std::string& fst_path, const std::string& case_dir,
     for (const std::string& l : sec["platform_additional"]) sec["platform"].push_back(l);
   }
   if (!sec["rotor"].empty()) {
+    if (!sec["rotor_blades"].empty()) sec["rotor"].push_back("  blades:  # the blade file: tower.rna.elastodyn.blade_file");
+    for (const std::string& l : sec["rotor_blades"]) sec["rotor"].push_back(l);
     sec["rotor"].push_back("  drivetrain:");
     for (const std::string& l : sec["drivetrain"]) sec["rotor"].push_back(l);
     sec["rotor"].push_back("  initial:");

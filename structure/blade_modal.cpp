@@ -85,6 +85,7 @@ BladeModalModel BladeModalModel::create(const BladeModalInput& in) {
   const std::size_t nn = static_cast<std::size_t>(n);
   b.L_ = in.tip_radius_m - in.hub_radius_m;
   b.tip_mass_ = in.tip_mass_kg;
+  b.hub_radius_ = in.hub_radius_m;
   const double dr = b.L_ / n;
   const std::array<double, 5>* shapes[3] = {&in.flap1_shape, &in.flap2_shape, &in.edge1_shape};
 

@@ -116,6 +116,14 @@ class BladeModalModel {
   /// Displacement (x, y) of node j (n_nodes(): the tip) per unit modal coordinate of DOF i.
   double shape_x(int i, int j) const { return X_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]; }
   double shape_y(int i, int j) const { return Y_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]; }
+  /// Slopes d/dr of the same [1/m per unit modal coordinate] (0 at the root).
+  double slope_x(int i, int j) const { return dX_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]; }
+  double slope_y(int i, int j) const { return dY_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]; }
+  /// The mass node j stands for, m dr [kg]; j = n_nodes(): the tip mass, at length_m().
+  double node_mass_kg(int j) const {
+    return j == n_nodes() ? tip_mass_ : m_[static_cast<std::size_t>(j)];
+  }
+  double hub_radius_m() const { return hub_radius_; }  ///< HubRad: the rotor axis to the root [m]
   /// Tip deflection (x out of plane, y in plane, blade frame) at the modal coordinates q.
   std::array<double, 2> tip_deflection(const Vec3& q) const;
 
@@ -125,7 +133,7 @@ class BladeModalModel {
   std::vector<double> mom_above_, mass_above_;           // FMomAbvNd, mass above each node
   Mat3 M_ = Mat3::Zero(), K_ = Mat3::Zero(), C_ = Mat3::Zero(), Kc_ = Mat3::Zero();
   std::array<double, 3> m_untw_{}, kc_untw_{};            // ElastoDyn's MBF/MBE, KBFCent/KBECent per W^2
-  double tip_mass_ = 0.0, mass_kg_ = 0.0, L_ = 0.0;
+  double tip_mass_ = 0.0, mass_kg_ = 0.0, L_ = 0.0, hub_radius_ = 0.0;
 };
 
 /// phi^(d)(x) of a mode-shape polynomial (coefficients of x^2 .. x^6), d = 0, 1, 2, in units of

@@ -2,6 +2,7 @@
 /// \file Tower-specific helpers on top of BeamModel: the section properties ElastoDyn does not give
 /// (torsion, axial, polar inertia) from those it gives, and the rotor-nacelle assembly as a rigid
 /// tip body from ElastoDyn's geometry and mass inputs.
+#include <string>
 #include <vector>
 
 #include "core/types.hpp"
@@ -57,6 +58,8 @@ struct RnaInput {
   double nacelle_mass_kg = 0.0;     ///< NacMass
   Vec3 nacelle_cm_m = Vec3::Zero(); ///< (NacCMxn, NacCMyn, NacCMzn) [m]
   double nacelle_yaw_inertia_kgm2 = 0.0;  ///< NacYIner: about the yaw (tower) axis [kg m^2]
+  std::string blade_file;           ///< BldFile, resolved (empty: none named); the elastic blades read it
+  double tip_radius_m = 0.0;        ///< TipRad [m] (0: not given)
 };
 
 /// The RNA as one rigid body on the tower top, as ElastoDyn sees it with the rotor locked and
