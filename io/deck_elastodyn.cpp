@@ -27,9 +27,10 @@ void map_elastodyn(const DeckFile& /*fst*/, const DeckFile& ed, Context& c) {
   bool elastic = false;
   if (fl1 || fl2 || edg) {
     const DeckValue& first = ed.get(fl1 ? "FlapDOF1" : fl2 ? "FlapDOF2" : "EdgeDOF");
-    if (c.opt.allow.count("rigid_blades"))
-      c.approximate("rigid_blades", first, "the blades are rigid (--allow rigid_blades)");
-    else if (fl1 && fl2 && edg)
+    if (c.opt.allow.count("rigid_blades")) {
+      for (const char* k : {"FlapDOF1", "FlapDOF2", "EdgeDOF"})
+        if (ed.flag(k)) c.approximate("rigid_blades", ed.get(k), "the blades are rigid in fowtsim");
+    } else if (fl1 && fl2 && edg)
       elastic = true;
     else
       c.approximate("rigid_blades", first,

@@ -53,8 +53,11 @@ TEST(ImportCli, RefusedWithoutTheFlagsExit2) {
   fs::create_directories(d);
   EXPECT_EQ(WEXITSTATUS(run_cli("run " + kFst.string() + " -o " + d.string(), "", (d / "log").string())), 2);
   const std::string log = slurp(d / "log");
-  EXPECT_NE(log.find("NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat:8 FlapDOF1"), std::string::npos) << log;
-  EXPECT_NE(log.find("--allow rigid_blades"), std::string::npos) << log;
+  // ElastoDyn's blade DOFs are no approximation since fowtsim has the elastic blades (they import
+  // as rotor.blades: {model: elastic}; tests/io/openfast_deck_test.cpp); the drivetrain's is.
+  EXPECT_EQ(log.find("FlapDOF1"), std::string::npos) << log;
+  EXPECT_NE(log.find("NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn.dat:12 DrTrDOF"), std::string::npos) << log;
+  EXPECT_NE(log.find("--allow rigid_drivetrain"), std::string::npos) << log;
   EXPECT_EQ(WEXITSTATUS(run_cli("import " + kFst.string() + " -o " + (d / "c.yaml").string() + " --allow wobbly", "", (d / "log2").string())), 2);
   EXPECT_NE(slurp(d / "log2").find("--allow wobbly: unknown approximation"), std::string::npos);
   EXPECT_EQ(WEXITSTATUS(run_cli("import " + kFst.string() + " --hydro panels " + kAllow, "", (d / "log3").string())), 2);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "coupling/elastic_blades.hpp"
 
@@ -116,6 +117,7 @@ TEST(ElasticBlades, StaticTipDeflectionUnderUniformLoadMatchesTheModalClosedForm
   const double w = 1000.0, eb = w * std::pow(kL, 4) / (8.0 * kEIf);
   EXPECT_NEAR(ritz_tip(w, kEIf) / eb, 1.0, 1e-12);
   const Static s = static_deflection(0.0, w, 0.0);
+  std::printf("  tip %.6f m, q L^4 / 8 EI %.6f m (%+.4f %%)\n", s.oop, eb, 100.0 * (s.oop / eb - 1.0));
   EXPECT_NEAR(s.oop / eb, 1.0, 2e-3) << s.oop;
   EXPECT_NEAR(s.ip, 0.0, 1e-9);
   EXPECT_LT(s.residual, 1e-6 * w * kL);  // the blade rows balance at that deflection

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "coupling/assembly.hpp"
@@ -19,8 +20,14 @@ namespace {
 
 const std::string kTurbine = std::string(FOWT_SOURCE_DIR) + "/turbines/nrel5mw/";
 
+std::string num(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", x);
+  return b;
+}
+
 std::string case_text(double gravity, double air_density) {
-  return "fowtsim: 1\ntitle: elastic blade in vacuum\nenvironment: {water_depth: 50, gravity: " + std::to_string(gravity) +
+  return "fowtsim: 1\ntitle: elastic blade in vacuum\nenvironment: {water_depth: 50, gravity: " + num(gravity) +
          "}\n"
          "tower:\n  table: " + kTurbine + "NRELOffshrBsline5MW_Onshore_ElastoDyn_Tower.dat\n  height: 87.6\n  n_elements: 10\n"
          "  modes: {fore_aft: 0, side_side: 0}\n  rna:\n    elastodyn: {twr2shft: 1.96256, overhang: -5.0191, shaft_tilt_deg: -5, "
@@ -29,9 +36,9 @@ std::string case_text(double gravity, double air_density) {
          "rotor:\n  blade: " + kTurbine + "NRELOffshrBsline5MW_AeroDyn_blade.dat\n  airfoils: [" + kTurbine + "Airfoils/Cylinder1.dat, " +
          kTurbine + "Airfoils/Cylinder2.dat, " + kTurbine + "Airfoils/DU40_A17.dat, " + kTurbine + "Airfoils/DU35_A17.dat, " + kTurbine +
          "Airfoils/DU30_A17.dat, " + kTurbine + "Airfoils/DU25_A17.dat, " + kTurbine + "Airfoils/DU21_A17.dat, " + kTurbine +
-         "Airfoils/NACA64_A17.dat]\n  air_density: " + std::to_string(air_density) +
-         "\n  blades: {model: elastic, n_nodes: 17}\n  drivetrain: {gearbox_ratio: 97, generator_inertia: 534.116}\n"
-         "  initial: {rotor_speed_rpm: 0, pitch_deg: 0}\n";
+         "Airfoils/NACA64_A17.dat]\n  air_density: " + num(air_density) +
+         "\n  blades: {model: elastic, n_nodes: 17}\n  drivetrain: {gearbox_ratio: 97, generator_inertia: 534.116, rotor_inertia: 1e15}\n"
+         "  initial: {rotor_speed_rpm: 0, pitch_deg: 0}\nsimulation: {dt: 0.005, t_end: 8}\n";
 }
 
 struct Decay {
@@ -88,10 +95,12 @@ Decay release_flap_mode(double gravity, double air_density, double& f_model, dou
 
 TEST(ElasticBladeVibration, FlapPeriodInVacuumIsTheBladeModelsEigenfrequency) {
   // No gravity (its axial load stiffens and softens the blades with their azimuth), air at 1e-9
-  // of its density: the blade alone, clamped on the hub of a fixed, rigid tower. The rotor's
-  // azimuth is free but the first flap mode has no moment about the shaft.
+  // of its density: the blade alone, clamped on the hub of a fixed, rigid tower, the rotor held
+  // by an inertia of 1e15 kg m^2 (with the NREL 5 MW's own 3.8e7 kg m^2 the free rotor takes part
+  // through the edge component the pretwist gives the flap mode: the period is 0.14 % shorter).
   double f = 0.0, zeta = 0.0;
   const Decay d = release_flap_mode(1e-6, 1.225e-9, f, zeta);
+  std::printf("  period %.5f s (model %.5f s), damping ratio %.5f (model %.5f)\n", d.period_s, 1.0 / f, d.zeta, zeta);
   // blade_modal's flap 1 at standstill, 17 nodes: 0.6717 Hz (docs/elastic_blade.md; TP-500-38060
   // Table 9-1 0.6664 / 0.6675 Hz). HHT-alpha 0 (trapezoidal) lengthens the period by
   // (w h)^2 / 12 = 1.2e-4 at h = 5 ms.

@@ -153,13 +153,30 @@ TEST(OpenFastDeck, BallastOfTheFilledMembers) {
 
 TEST(OpenFastDeck, ApproximationsNeedTheirFlag) {
   const std::string e = import_error(kFst, {});
-  for (const char* k : {"FlapDOF1", "EdgeDOF", "--allow rigid_blades", "DrTrDOF", "--allow rigid_drivetrain", "YawDOF",
-                        "ExctnMod", "--allow excitation_state_space", "SumQTF"})
+  for (const char* k : {"DrTrDOF", "--allow rigid_drivetrain", "YawDOF", "ExctnMod", "--allow excitation_state_space", "SumQTF"})
     EXPECT_NE(e.find(k), std::string::npos) << k << " in\n" << e;
   // The deck's UA_Mod 3 is no approximation since fowtsim has the Beddoes-Leishman model (it imports
-  // as bem.dynamic_stall: beddoes_leishman; tests/io/beddoes_leishman_io_test.cpp).
+  // as bem.dynamic_stall: beddoes_leishman; tests/io/beddoes_leishman_io_test.cpp), nor are its
+  // blade DOFs since it has the elastic blades (below).
   EXPECT_EQ(e.find("UA_Mod"), std::string::npos) << e;
-  EXPECT_NE(e.find(kED + ":8 FlapDOF1"), std::string::npos) << e;
+  EXPECT_EQ(e.find("FlapDOF1"), std::string::npos) << e;
+}
+
+TEST(OpenFastDeck, BladeDofsImportAsElasticBlades) {
+  // ElastoDyn's FlapDOF1, FlapDOF2, EdgeDOF all True -> rotor.blades: {model: elastic, n_nodes:
+  // BldNodes}, the blade file from tower.rna.elastodyn; `--allow rigid_blades` keeps them rigid.
+  io::DeckImportOptions o = allow_all();
+  o.allow.erase("rigid_blades");
+  const std::string y = io::import_deck(kFst.string(), kFst.parent_path().string(), o).yaml;
+  EXPECT_NE(line_with(y, "model: elastic").find(kED + ":8 FlapDOF1, FlapDOF2, EdgeDOF"), std::string::npos) << y;
+  EXPECT_NE(line_with(y, "n_nodes: 17").find(kED + ":88 BldNodes"), std::string::npos) << y;
+  const io::LoadedCase c = io::load_case_text(y, (kFst.parent_path() / "x.yaml").string());
+  ASSERT_TRUE(c.system.rotor && c.system.rotor->elastic_blades);
+  EXPECT_EQ(c.system.rotor->elastic_blades->modal.n_nodes, 17);
+  EXPECT_DOUBLE_EQ(c.system.rotor->elastic_blades->modal.tip_radius_m, 63.0);  // TipRad
+  EXPECT_DOUBLE_EQ(c.system.rotor->elastic_blades->modal.hub_radius_m, 1.5);   // HubRad
+  const std::string rigid = io::import_deck(kFst.string(), kFst.parent_path().string(), allow_all()).yaml;
+  EXPECT_EQ(rigid.find("model: elastic"), std::string::npos);
 }
 
 TEST(OpenFastDeck, HydroStripForcesStripTheory) {
