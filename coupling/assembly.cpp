@@ -91,6 +91,19 @@ structure::FlexibleTower tower_model(const structure::FlexibleTowerInput& in) {
   }
 }
 
+/// The elastic blades; what only their modal model can check (ElastoDyn's mode-shape sums, the
+/// stiffness) said as errors of the case's `rotor.blades` key, each line of the message.
+std::shared_ptr<const ElasticBlades> elastic_blades(const SystemDefinition& def) {
+  try {
+    return std::make_shared<const ElasticBlades>(*def.rotor->elastic_blades, def.rotor->rotor, def.sea.gravity_ms2);
+  } catch (const InputError& e) {
+    std::istringstream lines(e.what());
+    std::string out;
+    for (std::string l; std::getline(lines, l);) out += (out.empty() ? "rotor.blades: " : "\nrotor.blades: ") + l;
+    throw InputError(out);
+  }
+}
+
 struct MakeMooring {
   const SystemDefinition& def;
   const std::shared_ptr<const hydro::WaveField>& waves;
@@ -177,9 +190,7 @@ System build_system(const SystemDefinition& def, const BuildOptions& options) {
     auto rotor = std::make_shared<const aero::RotorAero>(def.rotor->rotor);
     auto coupling =
         std::make_shared<RotorCoupling>(rotor, def.rotor->drivetrain, wind ? wind : std::make_shared<const aero::StillAir>());
-    if (def.rotor->elastic_blades)
-      coupling->set_elastic_blades(
-          std::make_shared<const ElasticBlades>(*def.rotor->elastic_blades, def.rotor->rotor, def.sea.gravity_ms2));
+    if (def.rotor->elastic_blades) coupling->set_elastic_blades(elastic_blades(def));
     p.add(std::make_unique<RotorModule>(std::move(coupling), *tower_module));
     sys.controller = control::make_controller(def.rotor->controller);
   }

@@ -252,8 +252,7 @@ void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optio
         try {
           coupling::ElasticBladesDefinition eb;
           eb.modal = blade_modal_input(read_elastodyn_blade(path), def.hub_radius_m, tip_r, n_nodes, tip_mass);
-          (void)structure::BladeModalModel::create(eb.modal);  // its checks, with the file named
-          rs.elastic_blades = eb;
+          rs.elastic_blades = eb;  // what only the modal model can check is its builder's (coupling/assembly.cpp)
         } catch (const InputError& e) {
           b->error_at(b->has("blade_file") ? "blade_file" : "model", e.what());
         }

@@ -7,6 +7,8 @@
 // OpenFAST's r-test, its README) for the means of OoPDefl1 and RootMyc1 over the same window.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -60,12 +62,14 @@ TEST(RTestElasticBlades, PowerDeflectionAndRootMomentAgainstOpenFast) {
   // the baseline file's 1640.3 kW); RotSpeed 8.984 rpm (+0.4 % of 8.95; the file 8.953); OoPDefl1
   // 3.101 m against the file's 3.125 m (-0.8 %); RootMyc1 5510 against 5545 kN m (-0.6 %); IPDefl1
   // -0.287 / -0.289 m; RootMxc1 445.9 / 445.4 kN m.
-  // The goal for the power is 1 %, NOT met: with rigid blades and the same UA the power
-  // is +0.5 % of OpenFAST's 1661 kW (rtest_unsteady_aero_test.cpp); OpenFAST's elastic blades take
-  // 18 kW (1.1 %) off it, fowtsim's about 6 kW. The power's bound below (1.5 %) was set after the
-  // measurement: it guards the figure, it does not claim the goal.
-  EXPECT_NEAR(pwr / 1643.0, 1.0, 0.015) << "mean GenPwr " << pwr << " kW";
+  // The goal for the power, 1 % of 1643 kW, is NOT met and not asserted: with rigid blades
+  // and the same UA the power is +0.5 % of OpenFAST's 1661 kW (rtest_unsteady_aero_test.cpp);
+  // OpenFAST's elastic blades take 18 kW (1.1 %) off it, fowtsim's about 6 kW (README, #27).
+  // What is asserted: the rotor speed within 1 % of OpenFAST's, and the power consistent with it
+  // through the deck's region-2 torque law, P = k w^3 (the DISCON's VS_Rgn2K, the same in both
+  // codes): P / P_OpenFAST = (w / w_OpenFAST)^3 within 0.5 %.
   EXPECT_NEAR(rpm / 8.95, 1.0, 0.01) << "mean RotSpeed " << rpm << " rpm (OpenFAST 8.95)";
+  EXPECT_NEAR(pwr / 1643.0, std::pow(rpm / 8.95, 3), 0.005) << "mean GenPwr " << pwr << " kW at " << rpm << " rpm";
   // The blade's response: within 2 % of ElastoDyn's means in the same run.
   EXPECT_NEAR(oop / oop_ref, 1.0, 0.02) << "mean OoPDefl1 " << oop << " m, OpenFAST " << oop_ref;
   EXPECT_NEAR(myc / myc_ref, 1.0, 0.02) << "mean RootMyc1 " << myc << " kN m, OpenFAST " << myc_ref;
