@@ -29,13 +29,34 @@ struct CompareArgs {
   std::string output;  ///< a CSV file; "" = stdout
 };
 
+/// fowtsim's name of a channel OpenFAST's files spell otherwise: MAP++'s fairlead and anchor
+/// tensions of line k, `T[k]` and `T_a[k]`, are FAIRTENk and ANCHTENk; "" for the others.
+std::string fowtsim_alias(const std::string& name) {
+  for (const auto& [prefix, ours] : {std::pair<const char*, const char*>{"T[", "FAIRTEN"}, {"T_a[", "ANCHTEN"}}) {
+    const std::string p = prefix;
+    if (name.size() > p.size() + 1 && name.compare(0, p.size(), p) == 0 && name.back() == ']') {
+      const std::string k = name.substr(p.size(), name.size() - p.size() - 1);
+      if (k.find_first_not_of("0123456789") == std::string::npos) return ours + k;
+    }
+  }
+  return "";
+}
+
+/// The run's column of the reference's channel `name`: the same name (as channel_index matches
+/// it), or its fowtsim alias.
+std::size_t run_index(const io::OutTable& run, const std::string& name, const std::string& path) {
+  const std::string alias = fowtsim_alias(name);
+  if (!alias.empty() && run.index(alias) >= 0 && run.index(name) < 0) return static_cast<std::size_t>(run.index(alias));
+  return channel_index(run, name, "compare", path);
+}
+
 /// The channel names both files hold (the reference's order, Time left out), matched as
-/// channel_index matches them.
+/// run_index matches them.
 std::vector<std::string> common_channels(const io::OutTable& ref, const io::OutTable& run) {
   std::vector<std::string> names;
   for (std::size_t i = 1; i < ref.names.size(); ++i) {
     try {
-      channel_index(run, ref.names[i], "compare", "");
+      run_index(run, ref.names[i], "");
       names.push_back(ref.names[i]);
     } catch (const InputError&) {
     }
@@ -57,7 +78,7 @@ int run_compare(const CompareArgs& a) {
   csv << "channel,unit_ref,unit_run,n,mean_ref,mean_run,std_ref,std_run,std_ratio,correlation,rms_difference\n";
   int unit_mismatch = 0;
   for (const std::string& n : names) {
-    const std::size_t i = channel_index(ref, n, "compare", a.reference), j = channel_index(run, n, "compare", a.run);
+    const std::size_t i = channel_index(ref, n, "compare", a.reference), j = run_index(run, n, a.run);
     const post::ChannelComparison c = post::compare_channel(ref.columns[0], ref.columns[i], run.columns[0], run.columns[j], a.window);
     if (ref.units[i] != run.units[j]) ++unit_mismatch;
     csv << ref.names[i] << "," << ref.units[i] << "," << run.units[j] << "," << c.n << "," << c.mean_ref << "," << c.mean_run << ","

@@ -20,8 +20,8 @@ namespace fs = std::filesystem;
 void add_deck_options(CLI::App& cmd, std::vector<std::string>& allow, std::string& hydro) {
   cmd.add_option("--allow", allow,
                  "accept an approximation of an OpenFAST deck (repeatable or comma-separated): rigid_blades, "
-                 "rigid_drivetrain, fixed_yaw, quasi_steady_airfoils, excitation_state_space, first_order_waves, generated_wind, spectral_amplitudes "
-                 "(docs/openfast_import.md)")
+                 "rigid_drivetrain, fixed_yaw, quasi_steady_airfoils, excitation_state_space, first_order_waves, generated_wind, spectral_amplitudes, "
+                 "rotor_as_mass, undisplaced_excitation, undisplaced_wave_kinematics, directional_bins (docs/openfast_import.md)")
       ->type_name("NAME")
       ->delimiter(',');
   cmd.add_option("--hydro", hydro, "strip: an OpenFAST deck's PotMod 1 hull with strip theory (no WAMIT data)")
@@ -30,14 +30,16 @@ void add_deck_options(CLI::App& cmd, std::vector<std::string>& allow, std::strin
 
 io::DeckImportOptions deck_options(const std::string& cmd, const std::vector<std::string>& allow, const std::string& hydro) {
   static const char* const known[] = {"rigid_blades", "rigid_drivetrain", "fixed_yaw", "quasi_steady_airfoils",
-                                      "excitation_state_space", "first_order_waves", "generated_wind", "spectral_amplitudes"};
+                                      "excitation_state_space", "first_order_waves", "generated_wind", "spectral_amplitudes",
+                                      "rotor_as_mass", "undisplaced_excitation", "undisplaced_wave_kinematics", "directional_bins"};
   io::DeckImportOptions o;
   for (const std::string& a : allow) {
     bool ok = false;
     for (const char* k : known) ok = ok || a == k;
     if (!ok)
       throw InputError(cmd + ": --allow " + a + ": unknown approximation (expected rigid_blades, rigid_drivetrain, fixed_yaw, "
-                             "quasi_steady_airfoils, excitation_state_space, first_order_waves, generated_wind or spectral_amplitudes)");
+                             "quasi_steady_airfoils, excitation_state_space, first_order_waves, generated_wind, spectral_amplitudes, "
+                             "rotor_as_mass, undisplaced_excitation, undisplaced_wave_kinematics or directional_bins)");
     o.allow.insert(a);
   }
   if (!hydro.empty() && hydro != "strip") throw InputError(cmd + ": --hydro expects 'strip', got '" + hydro + "'");

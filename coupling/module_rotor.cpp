@@ -22,7 +22,7 @@ void RotorModule::evaluate(const LoadState& s, MatX& M, VecX& F, PlatformSnapsho
 void RotorModule::add_tangent(const LoadState& s, MatX& C, MatX& K) const {
   (void)K;
   const int iv = dof_offset();
-  C(iv, iv) += rotor_->brake_damping(s.v(iv));
+  C(iv, iv) += rotor_->brake_damping(s.v(iv)) + rotor_->generator_damping(s.v(iv));
   // The gyroscopic moment of the spin on the shaft frame, M = -w x h = [h]x w with
   // h = Jc Omega x_s (RotorCoupling::add_forces) and w = omega + R Phi_rot,top eta_dot the shaft
   // frame's angular velocity: on the platform's rotation rows and, through Phi_rot,top^T R^T, on

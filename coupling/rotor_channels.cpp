@@ -36,6 +36,7 @@ void add_rotor_channels(const FloatingPlatform& sys, std::vector<Channel>& c) {
   add(c, r, "GenTq", "kN-m", [](const RotorCoupling&, const RotorSnapshot& s) { return 1e-3 * s.gen_torque_Nm; });
   add(c, r, "GenPwr", "kW", [](const RotorCoupling& rc, const RotorSnapshot& s) {
     const auto& d = rc.drivetrain();
+    if (d.generator) return 1e-3 * rc.electrical_power_W(s);
     return 1e-3 * d.generator_efficiency * s.gen_torque_Nm * d.gearbox_ratio * s.rotor_speed_rads;
   });
   add(c, r, "HSSBrTq", "kN-m", [](const RotorCoupling& rc, const RotorSnapshot& s) {

@@ -84,7 +84,11 @@ void RotorCoupling::add_forces(double t_s, const RigidMotion& body, const TowerC
   }
   s.azimuth_rad = azimuth;
   s.rotor_speed_rads = rotor_speed;
-  s.gen_torque_Nm = gen_torque_Nm_;
+  // The generator's torque (HSS): the law of its speed (an induction generator on the grid), or the
+  // controller's held demand.
+  s.gen_torque_Nm = drive_.generator
+                        ? control::induction_generator(*drive_.generator, drive_.gearbox_ratio * rotor_speed).torque_Nm
+                        : gen_torque_Nm_;
   s.pitch_rad = pitch_rad_;
   s.hub_wind_vector_ms = wind_->velocity(t_s, s.kin.hub_position_m);
   s.hub_wind_ms = s.hub_wind_vector_ms.norm();
@@ -98,7 +102,7 @@ void RotorCoupling::add_forces(double t_s, const RigidMotion& body, const TowerC
   // With psi measured relative to the nacelle (Lagrange), the shaft frame takes the whole
   // aerodynamic moment and the generator torque is internal to the drivetrain DOF: its virtual work
   // is -N Q_gen dpsi only (stator and rotor reactions cancel on the nacelle).
-  const double q_gen_lss = drive_.gearbox_ratio * gen_torque_Nm_;
+  const double q_gen_lss = drive_.gearbox_ratio * s.gen_torque_Nm;
   s.on_structure = w;
 
   // Platform rows: about the reference point.
@@ -151,6 +155,18 @@ double RotorCoupling::brake_damping(double omega) const {
   if (!brake_on_ || drive_.brake_torque_hss_Nm <= 0.0) return 0.0;
   const double c = std::cosh(omega / drive_.brake_slip_rads);
   return drive_.gearbox_ratio * drive_.brake_torque_hss_Nm / (drive_.brake_slip_rads * c * c);
+}
+
+double RotorCoupling::generator_damping(double omega) const {
+  if (!drive_.generator) return 0.0;
+  const double n = drive_.gearbox_ratio;
+  return n * n * control::induction_generator(*drive_.generator, n * omega).dtorque_dspeed;
+}
+
+double RotorCoupling::electrical_power_W(const RotorSnapshot& s) const {
+  const DrivetrainDefinition& d = drive_;
+  if (d.generator) return control::induction_generator(*d.generator, d.gearbox_ratio * s.rotor_speed_rads).electrical_power_W;
+  return d.generator_efficiency * s.gen_torque_Nm * d.gearbox_ratio * s.rotor_speed_rads;
 }
 
 void RotorCoupling::add_tower_drag(double t_s, const RigidMotion& body, const TowerCoupling& tower,

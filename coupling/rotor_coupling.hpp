@@ -24,9 +24,11 @@
 #include <array>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "aero/rotor_aero.hpp"
 #include "aero/wind_field.hpp"
+#include "control/induction_generator.hpp"
 #include "core/rigid_motion.hpp"
 #include "core/state_archive.hpp"
 #include "coupling/tower_coupling.hpp"
@@ -54,6 +56,10 @@ struct DrivetrainDefinition {
   /// tower-top axes, F = 1/2 rho Cd A |V| V on the wind relative to that point.
   double nacelle_cd_area_m2 = 0.0;
   Vec3 nacelle_drag_point_m = Vec3::Zero();
+  /// A generator on the grid without a torque controller (ServoDyn VSContrl 0, GenModel 1 or 2;
+  /// control/induction_generator.hpp): its torque is the law of the generator speed at every
+  /// evaluation (implicit in the step), in place of a held controller demand; none = the demand.
+  std::optional<control::InductionGeneratorDefinition> generator;
   bool operator==(const DrivetrainDefinition&) const = default;
 };
 
@@ -61,7 +67,7 @@ struct DrivetrainDefinition {
 struct RotorSnapshot {
   double azimuth_rad = 0.0;
   double rotor_speed_rads = 0.0;
-  double gen_torque_Nm = 0.0;     ///< HSS, held demand
+  double gen_torque_Nm = 0.0;     ///< HSS: the held demand, or the generator law's (drivetrain.generator)
   BladePitch pitch_rad{};         ///< per blade, the held demand (the blades follow it: ideal actuator)
   double hub_wind_ms = 0.0;       ///< undisturbed wind speed at the apex
   Vec3 hub_wind_vector_ms = Vec3::Zero();  ///< undisturbed wind at the apex, global
@@ -144,6 +150,12 @@ class RotorCoupling {
   /// -d(brake torque)/d(omega) [N m s/rad], for the Newton Jacobian (the brake is stiff).
   double brake_damping(double omega) const;
   double gen_torque_Nm() const { return gen_torque_Nm_; }
+  /// -d(generator torque on the rotor shaft)/d(omega) = N^2 dT/dOmega_gen [N m s/rad] of the
+  /// generator law (0 without one), for the Newton Jacobian.
+  double generator_damping(double omega) const;
+  /// The electrical power of the snapshot [W]: the generator law's, else the efficiency times the
+  /// shaft power of the held torque.
+  double electrical_power_W(const RotorSnapshot& s) const;
   /// The held pitch of each blade [rad] (what the blades are at: ideal actuator).
   const BladePitch& pitch_rad() const { return pitch_rad_; }
 

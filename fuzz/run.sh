@@ -48,6 +48,7 @@ seed_files() {
     deck_servodyn) find data -name '*ServoDyn.dat' ;;
     deck_hydrodyn) find data -name '*HydroDyn.dat' ;;
     deck_moordyn) find data -name '*MoorDyn.dat' ;;
+    deck_map) find data -name '*MAP*.dat' ;;
     deck_seastate) find data -name 'SeaState*.dat' ;;
     deck_inflowwind) find data -name '*InflowWind*.dat' ;;
   esac

@@ -150,32 +150,35 @@ void case_file(const std::string& b) { (void)io::load_case_text(b, case_folder(b
 // ---- an OpenFAST deck: the .fst, or one of its module files, in a copy of the r-test deck ----
 
 const char* const kDeck = "5MW_OC4Semi_WSt_WavesWN";
+const char* const kMapDeck = "5MW_OC4Semi_Linear";  // the r-test deck with MAP++ lines
 
-/// The r-test deck mirrored into the scratch folder: its folder and 5MW_Baseline (which it names
+/// An r-test deck mirrored into the scratch folder: its folder and 5MW_Baseline (which it names
 /// with ../) as folders of symbolic links to the files, so that one file can be replaced by an
 /// input; the path of its .fst.
-fs::path deck_mirror() {
-  static const fs::path fst = [] {
-    const fs::path src = fs::path(kSource) / "data/openfast_r_test";
-    const fs::path root = scratch() / "deck";
-    for (const char* dir : {kDeck, "5MW_Baseline"}) {
-      fs::create_directories(root / dir);
-      for (const auto& e : fs::directory_iterator(src / dir)) {
-        if (e.is_directory()) fs::create_directory_symlink(e.path(), root / dir / e.path().filename());
-        else fs::create_symlink(e.path(), root / dir / e.path().filename());
-      }
+fs::path make_mirror(const char* deck) {
+  const fs::path src = fs::path(kSource) / "data/openfast_r_test";
+  const fs::path root = scratch() / (std::string("deck_") + deck);
+  for (const char* dir : {deck, "5MW_Baseline"}) {
+    fs::create_directories(root / dir);
+    for (const auto& e : fs::directory_iterator(src / dir)) {
+      if (e.is_directory()) fs::create_directory_symlink(e.path(), root / dir / e.path().filename());
+      else fs::create_symlink(e.path(), root / dir / e.path().filename());
     }
-    return root / kDeck / (std::string(kDeck) + ".fst");
-  }();
-  return fst;
+  }
+  return root / deck / (std::string(deck) + ".fst");
+}
+
+fs::path deck_mirror(const char* deck) {
+  static const fs::path fst = make_mirror(kDeck), map_fst = make_mirror(kMapDeck);
+  return std::string(deck) == kDeck ? fst : map_fst;
 }
 
 /// Imports the deck with `file` (relative to the deck's folder) replaced by `b` (the approximations
 /// allowed: the refusals are not what is fuzzed); the link is put back after.
-void deck_with(const std::string& file, const std::string& b) {
-  const fs::path fst = deck_mirror();
+void deck_with(const std::string& file, const std::string& b, const char* deck = kDeck) {
+  const fs::path fst = deck_mirror(deck);
   const fs::path target = (fst.parent_path() / file).lexically_normal();
-  const fs::path original = (fs::path(kSource) / "data/openfast_r_test" / kDeck / file).lexically_normal();
+  const fs::path original = (fs::path(kSource) / "data/openfast_r_test" / deck / file).lexically_normal();
   struct Restore {
     fs::path link, to;
     ~Restore() {
@@ -186,12 +189,12 @@ void deck_with(const std::string& file, const std::string& b) {
   } restore{target, original};
   write_file(target, b);
   io::DeckImportOptions opt;
-  opt.allow = {"rigid_blades", "rigid_drivetrain", "fixed_yaw", "quasi_steady_airfoils", "excitation_state_space"};
+  opt.allow = {"rigid_blades", "rigid_drivetrain", "fixed_yaw", "quasi_steady_airfoils", "excitation_state_space", "rotor_as_mass"};
   // The .fst: the whole path of `fowtsim check DECK.fst`, the import and the case it gives. A module
   // file: its import (the case the import writes is the case target's input; reading it too would
   // make an execution take half a second).
   if (file.size() > 4 && file.substr(file.size() - 4) == ".fst") (void)io::load_any_case(fst.string(), {}, opt);
-  else (void)io::import_deck(fst.string(), (scratch() / "deck").string(), opt);
+  else (void)io::import_deck(fst.string(), fst.parent_path().parent_path().string(), opt);
 }
 
 void deck_fst(const std::string& b) { deck_with(std::string(kDeck) + ".fst", b); }
@@ -201,6 +204,7 @@ void deck_servodyn(const std::string& b) { deck_with("NRELOffshrBsline5MW_OC4Dee
 void deck_hydrodyn(const std::string& b) { deck_with("NRELOffshrBsline5MW_OC4DeepCwindSemi_HydroDyn.dat", b); }
 void deck_moordyn(const std::string& b) { deck_with("NRELOffshrBsline5MW_OC4DeepCwindSemi_MoorDyn.dat", b); }
 void deck_seastate(const std::string& b) { deck_with("SeaState.dat", b); }
+void deck_map(const std::string& b) { deck_with("NRELOffshrBsline5MW_OC4DeepCwindSemi_MAP.dat", b, kMapDeck); }
 void deck_inflowwind(const std::string& b) {
   deck_with("../5MW_Baseline/NRELOffshrBsline5MW_InflowWind_Steady8mps.dat", b);
 }
@@ -234,6 +238,7 @@ const std::vector<Target>& targets() {
       {"deck_hydrodyn", "OpenFAST deck: its HydroDyn file", deck_hydrodyn},
       {"deck_moordyn", "OpenFAST deck: its MoorDyn file", deck_moordyn},
       {"deck_seastate", "OpenFAST deck: its SeaState file", deck_seastate},
+      {"deck_map", "OpenFAST deck: its MAP++ file (the r-test deck 5MW_OC4Semi_Linear)", deck_map},
       {"deck_inflowwind", "OpenFAST deck: its InflowWind file", deck_inflowwind},
   };
   return t;

@@ -5,6 +5,7 @@
 
 #include "control/baseline_controller.hpp"
 #include "control/discon_controller.hpp"
+#include "control/induction_generator.hpp"
 #include "control/parked_controller.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -180,11 +181,44 @@ control::ControllerDefinition read_controller(const Node& c, int n_blades) {
   return {};
 }
 
+/// `rotor.generator`: ServoDyn's generator models without a torque controller
+/// (control/induction_generator.hpp), with ServoDyn's keys in fowtsim's units.
+control::InductionGeneratorDefinition read_generator(const Node& g, double efficiency) {
+  const std::string type = g.choice("type", {"simple_induction", "thevenin"}, "simple_induction");
+  control::InductionGeneratorDefinition def;
+  if (type == "simple_induction") {
+    g.allow_only({"type", "synchronous_speed_rpm", "rated_slip_percent", "rated_torque", "pullout_ratio"});
+    control::SimpleInductionGenerator s;
+    s.synchronous_speed_rads = g.positive("synchronous_speed_rpm") * kRpmToRads;
+    s.rated_slip = g.positive("rated_slip_percent") / 100.0;
+    s.rated_torque_Nm = g.positive("rated_torque");
+    s.pullout_ratio = g.number("pullout_ratio");
+    if (!(s.pullout_ratio >= 1.0)) g.error_at("pullout_ratio", "expected >= 1 (the pull-out torque over the rated one), got " + format_number(s.pullout_ratio));
+    s.efficiency = efficiency;
+    def = s;
+  } else {
+    g.allow_only({"type", "line_frequency_hz", "poles", "stator_resistance", "rotor_resistance", "line_voltage",
+                  "stator_leakage_reactance", "rotor_leakage_reactance", "magnetizing_reactance"});
+    control::TheveninInductionGenerator t;
+    t.line_frequency_hz = g.positive("line_frequency_hz");
+    t.poles = static_cast<int>(g.integer("poles", 0, 0));
+    if (t.poles <= 0 || t.poles % 2 != 0) g.error_at("poles", "expected an even number > 0 (TEC_NPol)");
+    t.stator_resistance_ohm = g.positive("stator_resistance");
+    t.rotor_resistance_ohm = g.positive("rotor_resistance");
+    t.line_voltage_V = g.positive("line_voltage");
+    t.stator_leakage_reactance_ohm = g.positive("stator_leakage_reactance");
+    t.rotor_leakage_reactance_ohm = g.positive("rotor_leakage_reactance");
+    t.magnetizing_reactance_ohm = g.positive("magnetizing_reactance");
+    def = t;
+  }
+  return def;
+}
+
 }  // namespace
 
 void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optional<structure::RnaInput>& rna) {
   n.allow_only({"blade", "airfoils", "n_blades", "hub_radius", "precone_deg", "shaft_tilt_deg", "apex", "air_density",
-                "bem", "tower_influence", "nacelle_drag", "drivetrain", "controller", "initial", "shutdown"});
+                "bem", "tower_influence", "nacelle_drag", "drivetrain", "controller", "generator", "initial", "shutdown"});
   coupling::RotorSetup rs;
   aero::RotorDefinition& def = rs.rotor;
   // Geometry defaults from the tower's RNA in ElastoDyn terms, when given there (one source).
@@ -253,6 +287,12 @@ void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optio
     if (c->text("type", "") == "parked" && c->boolean("brake", false) && rs.drivetrain.brake_torque_hss_Nm <= 0.0)
       c->error_at("brake", "a braked rotor needs the brake's torque: give drivetrain.brake_torque [N m, high-speed shaft] "
                            "(NREL 5 MW: 28116.2, ServoDyn HSSBrTqF)");
+  }
+  if (auto g = n.optional_child("generator")) {
+    rs.drivetrain.generator = read_generator(*g, rs.drivetrain.generator_efficiency);
+    if (n.has("controller"))
+      g->error("a generator on the grid sets the torque itself (ServoDyn VSContrl 0): give no `controller` with it "
+               "(the blades stay at rotor.initial.pitch_deg)");
   }
   if (auto sd = n.optional_child("shutdown")) {  // a grid loss / scheduled stop (control/shutdown_controller.hpp)
     sd->allow_only({"time", "overspeed_rpm", "pitch_rate_deg_s", "pitch_deg", "torque_rate", "brake_delay"});

@@ -151,7 +151,20 @@ void map_hull_model(const DeckFile& hd, bool pf, Context& c) {
     if (hd.integer("NBody") != 1) c.refuse(hd.get("NBody"), "only one WAMIT body is supported");
     for (const char* k : {"PtfmRefxt", "PtfmRefyt", "PtfmRefzt", "PtfmRefztRot", "PtfmCOBxt", "PtfmCOByt"})
       if (hd.has(k) && hd.number(k) != 0.0) c.refuse(hd.get(k), "a WAMIT reference point or buoyancy centre off the origin is not mapped yet");
-    if (hd.has("ExctnDisp") && hd.integer("ExctnDisp") != 0) c.refuse(hd.get("ExctnDisp"), "only the excitation at the undisplaced position (0) is supported");
+    if (hd.has("ExctnDisp") && hd.integer("ExctnDisp") != 0) {
+      // HydroDyn (WAMIT.f90): 0 the excitation of the undisplaced body; 1 that of the body at its
+      // displaced (x, y) position (the excitation interpolated over SeaState's grid there); 2 the
+      // same at the position low-pass filtered at ExctnCutOff. Used only with waves and ExctnMod > 0.
+      const DeckValue v = hd.get("ExctnDisp");
+      const long disp = hd.integer("ExctnDisp");
+      if (disp < 0 || disp > 2) hd.fail(v.line, "ExctnDisp", "expected 0 (undisplaced), 1 (displaced) or 2 (filtered displaced position), got " + std::to_string(disp));
+      if (c.wave_mod == 0 || hd.integer("ExctnMod") == 0)
+        c.notes.push_back(v.where() + " = " + std::to_string(disp) + ": not used by HydroDyn without waves (WaveMod 0) or excitation (ExctnMod 0)");
+      else
+        c.approximate("undisplaced_excitation", v,
+                      std::string("HydroDyn computes the wave excitation at the body's ") + (disp == 1 ? "displaced" : "low-pass filtered displaced") +
+                          " (x, y) position; fowtsim's acts at the undisplaced position (ExctnDisp 0): the phase shift of the body's offset is left out");
+    }
     const DeckValue pot = hd.get("PotFile");
     const std::filesystem::path root = c.resolve(hd, pot.values.front());
     auto has = [&](const char* ext) { return std::filesystem::is_regular_file(root.string() + ext); };
@@ -448,6 +461,18 @@ void map_hydrodyn(const DeckFile& fst, const DeckFile& hd, Context& c) {
     c.notes.push_back(hd.get("PotMod").where() + " = 1: --hydro strip: strip theory on the members with the deck's coefficients, no WAMIT data");
 
   map_hull_model(hd, pf, c);
+  if (hd.has("WaveDisp") && hd.integer("WaveDisp") != 0) {
+    // WaveDisp 1: the members' wave kinematics at their displaced positions. fowtsim's table
+    // (simulation.wave_kinematics: cached) holds them at the undisplaced ones; `exact` sums them
+    // where the strips are (the same as HydroDyn's, at a cost).
+    const DeckValue v = hd.get("WaveDisp");
+    if (c.wave_mod == 0)
+      c.notes.push_back(v.where() + " = " + v.values.front() + ": not used in still water (WaveMod 0)");
+    else
+      c.approximate("undisplaced_wave_kinematics", v,
+                    "HydroDyn takes the members' wave kinematics at their displaced positions; fowtsim's table holds them at the undisplaced "
+                    "ones (--set simulation.wave_kinematics=exact sums them at the displaced positions, slowly)");
+  }
   map_additional(hd, c);
   MemberTables t = read_member_tables(hd, c);
   map_members(hd, t, pf, c);

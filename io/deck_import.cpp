@@ -151,6 +151,8 @@ DeckImport import_deck(const std::string& fst_path, const std::string& case_dir,
   c.out.add("environment", "  gravity: " + deck::num(fst.number("Gravity")) + deck::src(fst.get("Gravity")));
   if (fst.has("MSL2SWL") && fst.number("MSL2SWL") != 0.0) c.refuse(fst.get("MSL2SWL"), "a still-water level off the mean sea level is not mapped yet");
 
+  c.t_end_s = tmax;
+  c.rotor = comp_aero == 2;
   if (comp_elast != 1) c.throw_if_refused();
   const DeckFile ed = c.open(fst, "EDFile", "ElastoDyn file");
   deck::map_elastodyn(fst, ed, c);
@@ -162,6 +164,11 @@ DeckImport import_deck(const std::string& fst_path, const std::string& case_dir,
   if (comp_moor == 3) deck::map_moordyn(fst, c.open(fst, "MooringFile", "MoorDyn file"), c);
   if (comp_moor == 1) deck::map_map(fst, c.open(fst, "MooringFile", "MAP++ file"), c);
   if (comp_aero == 2 && comp_servo == 0) c.out.add("rotor", "  controller: {type: parked, pitch_deg: 0}  # CompServo 0: fixed demands");
+  if (comp_aero == 0 && (ed.number("RotSpeed") != 0.0 || !c.generator_without_rotor.empty()))
+    c.approximate("rotor_as_mass", fst.get("CompAero"),
+                  "fowtsim's rotor needs aerodynamics: the rotor is a rigid part of the RNA's mass, without its spin (" +
+                      ed.get("RotSpeed").where() + " = " + ed.text("RotSpeed") + " rpm: the gyroscopic moment on the nacelle)" +
+                      (c.generator_without_rotor.empty() ? std::string() : " and without " + c.generator_without_rotor));
   c.throw_if_refused();
 
   // The case, section by section.

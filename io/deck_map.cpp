@@ -86,6 +86,7 @@ void map_map(const DeckFile& fst, const DeckFile& mp, Context& c) {
     double ax, ay, az, fx, fy, fz, len;
     int line;
     std::string id;
+    bool fair_out, anch_out;  ///< Flags tension_fair / tension_anch: MAP's outputs T[k] / T_a[k]
   };
   std::vector<Out> base;
   for (const auto& r : lines) {
@@ -102,7 +103,12 @@ void map_map(const DeckFile& fst, const DeckFile& mp, Context& c) {
     }
     const double len = row_number(mp, r, 2, "UnstrLen");
     if (!(len > 0)) mp.fail(r.first, "UnstrLen", "expected > 0 m");
-    base.push_back({r.second[1], a.x, a.y, a.z, f.x, f.y, f.z, len, r.first, r.second[0]});
+    bool fair = false, anch = false;
+    for (std::size_t q = 5; q < r.second.size(); ++q) {
+      fair = fair || lower(r.second[q]) == "tension_fair";
+      anch = anch || lower(r.second[q]) == "tension_anch";
+    }
+    base.push_back({r.second[1], a.x, a.y, a.z, f.x, f.y, f.z, len, r.first, r.second[0], fair, anch});
   }
   // One seabed friction for the whole system when the types agree, else per line.
   std::set<double> cbs;
@@ -113,15 +119,21 @@ void map_map(const DeckFile& fst, const DeckFile& mp, Context& c) {
   for (double ang : repeat)
     for (const Out& o : base) {
       ++k;
-      const double t = ang * 3.14159265358979323846 / 180.0, cs = std::cos(t), sn = std::sin(t);
+      // MAP turns a repeat clockwise seen from above (by -A about z): the r-test baselines say so
+      // (5MW_OC4Semi_Linear.outb, `repeat 240 120`: its T[2] is the line whose anchor is at 180 deg,
+      // the one that slackens as the platform surges to -x; README "The linearisation decks").
+      const double t = -ang * 3.14159265358979323846 / 180.0, cs = std::cos(t), sn = std::sin(t);
       auto rot = [&](double x, double y) { return std::make_pair(cs * x - sn * y, sn * x + cs * y); };
       const auto A = rot(o.ax, o.ay);
       const auto F = rot(o.fx, o.fy);
       std::string l = "    - {name: line" + std::to_string(k) + ", type: " + o.type + ", anchor: [" + numc(A.first) + ", " + numc(A.second) + ", " +
                       num(o.az) + "], fairlead: [" + numc(F.first) + ", " + numc(F.second) + ", " + num(o.fz) + "], length: " + num(o.len);
       if (cbs.size() > 1) l += ", seabed_friction: " + num(friction[o.type]);
-      l += "}" + src(mp, o.line, "line " + o.id + (ang != 0.0 ? ", turned " + num(ang) + " deg by repeat :" + std::to_string(repeat_line) : ""));
+      l += "}" + src(mp, o.line, "line " + o.id + (ang != 0.0 ? ", turned " + num(ang) + " deg clockwise by repeat :" + std::to_string(repeat_line) : ""));
       M(l);
+      // MAP's outputs of the line's flags (T[k], T_a[k] in OpenFAST's file): fowtsim's FAIRTENk, ANCHTENk.
+      if (o.fair_out) c.out.add("channels", "FAIRTEN" + std::to_string(k) + "|" + mp.name());
+      if (o.anch_out) c.out.add("channels", "ANCHTEN" + std::to_string(k) + "|" + mp.name());
     }
 }
 

@@ -42,6 +42,11 @@ struct Context {
   /// negative when the deck has no SeaState file or the key.
   double diff_cutoff_rads = -1.0;
   std::string diff_cutoff_where;  ///< its "FILE:LINE WvHiCOffD"
+  double t_end_s = 0.0;           ///< the .fst's TMax
+  bool rotor = false;             ///< the case has a rotor (CompAero 2)
+  long wave_mod = 0;              ///< SeaState's WaveMod (0: still water, or no SeaState)
+  /// ServoDyn's generator on the grid when there is no rotor (CompAero 0): "FILE:LINE GenModel = N ...".
+  std::string generator_without_rotor;
 
   /// A data file as the case names it (relative to case_dir, '/' separators).
   std::string rel(const std::filesystem::path& file) const;

@@ -8,15 +8,56 @@
 namespace fowt::io::deck {
 
 namespace {
-void map_spectral_sea(const DeckFile& ss, long mod, double lo, double hi, const std::string& dir, Context& c);
+void map_spectral_sea(const DeckFile& ss, long mod, double lo, double hi, const std::string& dir, const std::string& spread, Context& c);
+
+/// SeaState CurrMod 1 (SeaState's Current module): the sub-surface current CurrSSV0 ((z + h) / h)^(1/7),
+/// the near-surface one CurrNSV0 (1 + z / CurrNSRef) above z = -CurrNSRef, and the depth-independent
+/// CurrDIV, each with its heading. fowtsim's current is one profile: the sub-surface one alone is
+/// `power_law` (exponent 1/7, fowtsim's default), the depth-independent one alone `uniform`; the
+/// near-surface profile, or two of them together, are refused.
+void map_current(const DeckFile& ss, Context& c) {
+  const DeckValue m = ss.get("CurrMod");
+  const long mod = ss.integer("CurrMod");
+  if (mod == 2) {
+    c.refuse(m, "a user-defined current (UserCurrent) is not supported");
+    return;
+  }
+  if (mod != 1) ss.fail(m.line, "CurrMod", "expected 0 (none), 1 (standard) or 2 (user-defined), got " + std::to_string(mod));
+  const double vss = ss.number("CurrSSV0"), vns = ss.number("CurrNSV0"), vdi = ss.number("CurrDIV");
+  for (const char* k : {"CurrSSV0", "CurrNSV0", "CurrDIV"})
+    if (ss.number(k) < 0.0) ss.fail(ss.get(k).line, k, "expected >= 0 m/s (the heading gives the direction), got " + num(ss.number(k)));
+  if (vns != 0.0) {
+    c.refuse(ss.get("CurrNSV0"), "the near-surface current (linear to CurrNSRef below the SWL) has no fowtsim profile");
+    return;
+  }
+  if (vss != 0.0 && vdi != 0.0) {
+    c.refuse(ss.get("CurrDIV"), "a sub-surface and a depth-independent current together: fowtsim's current is one profile");
+    return;
+  }
+  if (vss == 0.0 && vdi == 0.0) {
+    c.notes.push_back(m.where() + " = 1: every current speed is 0 (no current)");
+    return;
+  }
+  const bool sub = vss != 0.0;
+  const char* dkey = sub ? "CurrSSDir" : "CurrDIDir";
+  const DeckValue dv = ss.get(dkey);
+  // CurrSSDir "DEFAULT": the waves' heading (SeaState: WaveDir).
+  const double dir = lower(dv.values.front()) == "default" ? ss.number("WaveDir") : ss.number(dkey);
+  c.out.add("environment", std::string("  current: {type: ") + (sub ? "power_law" : "uniform") + ", speed: " + num(sub ? vss : vdi) +
+                               ", direction_deg: " + num(dir) + "}" +
+                               src(ss, m.line, std::string("CurrMod 1; ") + (sub ? "CurrSSV0 :" : "CurrDIV :") +
+                                                   std::to_string(ss.get(sub ? "CurrSSV0" : "CurrDIV").line) + ", " + dkey + " :" +
+                                                   std::to_string(dv.line) + (sub ? " (SeaState's 1/7 power law, fowtsim's default exponent)" : "")));
+}
 }
 
 void map_seastate(const DeckFile& ss, Context& c) {
   auto E = [&](const std::string& l) { c.out.add("environment", l); };
   const long mod = ss.integer("WaveMod");
   if (mod < 0 || mod > 7) ss.fail(ss.get("WaveMod").line, "WaveMod", "expected 0 to 7, got " + std::to_string(mod));
+  c.wave_mod = mod;
   if (ss.has("WaveStMod") && ss.integer("WaveStMod") != 0) c.refuse(ss.get("WaveStMod"), "wave stretching is not mapped (fowtsim: kinematics to the instantaneous surface only as its own model)");
-  if (ss.has("CurrMod") && ss.integer("CurrMod") != 0) c.refuse(ss.get("CurrMod"), "currents are not mapped yet");
+  if (ss.has("CurrMod") && ss.integer("CurrMod") != 0) map_current(ss, c);
   if (ss.has("MCFD") && ss.number("MCFD") != 0.0) c.refuse(ss.get("MCFD"), "MacCamy-Fuchs members are not mapped yet");
   if (ss.has("ConstWaveMod") && ss.integer("ConstWaveMod") != 0) c.refuse(ss.get("ConstWaveMod"), "constrained waves are not supported");
   for (const char* k : {"WvDiffQTF", "WvSumQTF"})
@@ -34,7 +75,28 @@ void map_seastate(const DeckFile& ss, Context& c) {
     c.refuse(ss.get("WaveMod"), "only still water (0), regular (1), JONSWAP (2), white noise (3) and an elevation record (5) are supported");
     return;
   }
-  if (ss.integer("WaveDirMod") != 0) c.refuse(ss.get("WaveDirMod"), "directional spreading is not mapped yet");
+  // WaveDirMod 1 (COS2S spreading, SeaState's WaveMod 2-4 only): fowtsim's cos2s spreading of the
+  // same s, range and count (docs/case_format.md "Directional spreading"), discretised otherwise.
+  std::string spread;
+  const long dirmod = ss.integer("WaveDirMod");
+  if (dirmod != 0 && dirmod != 1) ss.fail(ss.get("WaveDirMod").line, "WaveDirMod", "expected 0 (none) or 1 (COS2S), got " + std::to_string(dirmod));
+  if (dirmod == 1 && (mod == 2 || mod == 3)) {
+    const double sp = ss.number("WaveDirSpread"), range = ss.number("WaveDirRange");
+    const long nd = ss.integer("WaveNDir");
+    if (!(sp > 0)) ss.fail(ss.get("WaveDirSpread").line, "WaveDirSpread", "expected > 0, got " + num(sp));
+    if (nd < 1 || nd % 2 == 0 || nd > 721) ss.fail(ss.get("WaveNDir").line, "WaveNDir", "expected an odd number from 1 to 721, got " + std::to_string(nd));
+    if (nd > 1 && !(range > 0 && range <= 360))
+      ss.fail(ss.get("WaveDirRange").line, "WaveDirRange", "expected in (0, 360] deg with WaveNDir > 1, got " + num(range));
+    spread = ", spreading: {type: cos2s, s: " + num(sp) + ", n_directions: " + std::to_string(nd) +
+             (nd > 1 ? ", max_deg: " + numc(range / 2.0) : std::string()) + "}";
+    c.approximate("directional_bins", ss.get("WaveDirMod"),
+                  "SeaState gives each wave frequency one of WaveNDir equal-energy directions; fowtsim sums each frequency over WaveNDir "
+                  "equal-angle bins of the same cos2s spreading (WaveDirSpread :" + std::to_string(ss.get("WaveDirSpread").line) +
+                      ", WaveNDir :" + std::to_string(ss.get("WaveNDir").line) + ", WaveDirRange :" + std::to_string(ss.get("WaveDirRange").line) +
+                      "): the same directional spectrum, discretised otherwise");
+  } else if (dirmod == 1) {
+    c.notes.push_back(ss.get("WaveDirMod").where() + " = 1: not used by SeaState with WaveMod " + std::to_string(mod));
+  }
   const double lo = ss.number("WvLowCOff"), hi = ss.number("WvHiCOff");
   if (!(hi > lo) || lo < 0) ss.fail(ss.get("WvHiCOff").line, "WvHiCOff", "expected above WvLowCOff (" + num(lo) + " rad/s)");
   const double two_pi = 2.0 * 3.14159265358979323846;
@@ -63,7 +125,7 @@ void map_seastate(const DeckFile& ss, Context& c) {
       if (!(wdt > 0)) ss.fail(ss.get("WaveDT").line, "WaveDT", "expected > 0 s");
       top = std::min(hi, 3.14159265358979323846 / wdt);
     }
-    map_spectral_sea(ss, mod, lo, top, dir, c);
+    map_spectral_sea(ss, mod, lo, top, dir, spread, c);
   }
   for (const std::string& n : ss.out_list("OutList")) c.out.add("channels", n + "|" + ss.name());
   for (const std::string& l : ss.lines())
@@ -76,7 +138,7 @@ void map_seastate(const DeckFile& ss, Context& c) {
 
 namespace {
 
-void map_spectral_sea(const DeckFile& ss, long mod, double lo, double hi, const std::string& dir, Context& c) {
+void map_spectral_sea(const DeckFile& ss, long mod, double lo, double hi, const std::string& dir, const std::string& spread, Context& c) {
   auto E = [&](const std::string& l) { c.out.add("environment", l); };
   const double two_pi = 2.0 * 3.14159265358979323846;
   const double hs = ss.number("WaveHs"), tp = ss.number("WaveTp");
@@ -102,9 +164,9 @@ void map_spectral_sea(const DeckFile& ss, long mod, double lo, double hi, const 
       gamma = ss.number("WavePkShp");
     }
     E("    - {type: jonswap, hs: " + num(hs) + ", tp: " + num(tp) + ", gamma: " + num(gamma) + ", direction_deg: " + dir +
-      ", cutoff_hz: [" + numc(lo / two_pi) + ", " + numc(hi / two_pi) + "]}" + src(g));
+      ", cutoff_hz: [" + numc(lo / two_pi) + ", " + numc(hi / two_pi) + "]" + spread + "}" + src(g));
   } else {
-    E("    - {type: white_noise, hs: " + num(hs) + ", band_hz: [" + numc(lo / two_pi) + ", " + numc(hi / two_pi) + "], direction_deg: " + dir + "}");
+    E("    - {type: white_noise, hs: " + num(hs) + ", band_hz: [" + numc(lo / two_pi) + ", " + numc(hi / two_pi) + "], direction_deg: " + dir + spread + "}");
   }
   const double tmax = ss.number("WaveTMax");
   if (!(tmax > 0)) ss.fail(ss.get("WaveTMax").line, "WaveTMax", "expected > 0 s");

@@ -5,6 +5,60 @@
 
 namespace fowt::io::deck {
 
+namespace {
+
+/// VSContrl 0 (no torque controller) and PCMode 0 (the blades held at BlPitch): the generator on the
+/// grid, GenModel 1 (simple induction generator) or 2 (Thevenin equivalent), as `rotor.generator`
+/// (control/induction_generator.hpp), with ServoDyn's own checks of its keys.
+void map_generator(const DeckFile& sd, Context& c) {
+  const DeckValue gm = sd.get("GenModel");
+  const long model = sd.integer("GenModel");
+  auto positive = [&](const char* k) {
+    const double v = sd.number(k);
+    if (!(v > 0.0)) sd.fail(sd.get(k).line, k, "expected > 0 (GenModel " + std::to_string(model) + "), got " + num(v));
+    return v;
+  };
+  // On line from the start and all through the run: ServoDyn's start and stop by time or speed.
+  if (sd.flag("GenTiStr") && sd.number("TimGenOn") > 0.0)
+    c.refuse(sd.get("TimGenOn"), "a generator put on line after the start is not mapped (fowtsim's is on from t = 0)");
+  if (!sd.flag("GenTiStr")) c.refuse(sd.get("GenTiStr"), "a generator put on line at a speed (SpdGenOn) is not mapped (fowtsim's is on from t = 0)");
+  if (sd.flag("GenTiStp") && sd.number("TimGenOf") < c.t_end_s)
+    c.refuse(sd.get("TimGenOf"), "a generator taken off line during the run is not mapped");
+  if (!sd.flag("GenTiStp")) c.refuse(sd.get("GenTiStp"), "a generator taken off line when its power falls to 0 is not mapped");
+  std::string l;
+  if (model == 1) {
+    const double por = sd.number("SIG_PORt");
+    if (!(por >= 1.0)) sd.fail(sd.get("SIG_PORt").line, "SIG_PORt", "expected >= 1 (the pull-out over the rated torque), got " + num(por));
+    l = "  generator: {type: simple_induction, synchronous_speed_rpm: " + num(positive("SIG_SySp")) +
+        ", rated_slip_percent: " + num(positive("SIG_SlPc")) + ", rated_torque: " + num(positive("SIG_RtTq")) +
+        ", pullout_ratio: " + num(por) + "}" +
+        src(sd, gm.line, "GenModel 1 (VSContrl 0); SIG_SlPc, SIG_SySp, SIG_RtTq, SIG_PORt lines " + std::to_string(sd.get("SIG_SlPc").line) + "-" +
+                             std::to_string(sd.get("SIG_PORt").line));
+  } else if (model == 2) {
+    const long poles = sd.integer("TEC_NPol");
+    if (poles <= 0 || poles % 2 != 0) sd.fail(sd.get("TEC_NPol").line, "TEC_NPol", "expected an even number > 0, got " + std::to_string(poles));
+    l = "  generator: {type: thevenin, line_frequency_hz: " + num(positive("TEC_Freq")) + ", poles: " + std::to_string(poles) +
+        ", stator_resistance: " + num(positive("TEC_SRes")) + ", rotor_resistance: " + num(positive("TEC_RRes")) +
+        ", line_voltage: " + num(positive("TEC_VLL")) + ", stator_leakage_reactance: " + num(positive("TEC_SLR")) +
+        ", rotor_leakage_reactance: " + num(positive("TEC_RLR")) + ", magnetizing_reactance: " + num(positive("TEC_MR")) + "}" +
+        src(sd, gm.line, "GenModel 2 (VSContrl 0); TEC_Freq..TEC_MR lines " + std::to_string(sd.get("TEC_Freq").line) + "-" +
+                             std::to_string(sd.get("TEC_MR").line));
+  } else {
+    if (model == 3) c.refuse(gm, "a user-defined generator (UserGen) is not supported");
+    else sd.fail(gm.line, "GenModel", "expected 1 (simple induction), 2 (Thevenin) or 3 (user-defined), got " + std::to_string(model));
+    return;
+  }
+  if (c.rotor) {
+    c.out.add("rotor", l);
+    return;
+  }
+  // CompAero 0: fowtsim has no rotor without aerodynamics (the RNA is a rigid mass): the generator
+  // has nothing to act on.
+  c.generator_without_rotor = gm.where() + " = " + std::to_string(model) + " (the generator on the grid)";
+}
+
+}  // namespace
+
 void map_servodyn(const DeckFile& sd, const DeckFile& /*ed*/, Context& c) {
   const long pc = sd.integer("PCMode"), vs = sd.integer("VSContrl");
   for (const std::string& n : sd.out_list("OutList")) c.out.add("channels", n + "|" + sd.name());
@@ -19,7 +73,7 @@ void map_servodyn(const DeckFile& sd, const DeckFile& /*ed*/, Context& c) {
   if (pc != 0 && pc != 5) c.refuse(sd.get("PCMode"), "only no pitch control (0) or a Bladed-style library (5) are supported");
   if (vs != 0 && vs != 5) c.refuse(sd.get("VSContrl"), "only a Bladed-style library (5) is supported for the torque");
   if (pc != 5 || vs != 5) {
-    if (pc == 0 && vs == 0) c.refuse(sd.get("VSContrl"), "no torque control (VSContrl 0, an induction generator) is not supported");
+    if (pc == 0 && vs == 0) map_generator(sd, c);
     else if ((pc == 5) != (vs == 5)) c.refuse(sd.get("PCMode"), "pitch and torque must both come from the library (PCMode 5, VSContrl 5)");
     return;
   }

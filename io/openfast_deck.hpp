@@ -60,7 +60,8 @@ class DeckFile {
 /// What a user lets the import do.
 struct DeckImportOptions {
   /// Approximations allowed (`--allow NAME`): rigid_blades, rigid_drivetrain, fixed_yaw,
-  /// quasi_steady_airfoils, excitation_state_space, first_order_waves, generated_wind, spectral_amplitudes.
+  /// quasi_steady_airfoils, excitation_state_space, first_order_waves, generated_wind, spectral_amplitudes,
+  /// rotor_as_mass, undisplaced_excitation, undisplaced_wave_kinematics, directional_bins.
   std::set<std::string> allow;
   bool hydro_strip = false;  ///< `--hydro strip`: a PotMod 1 deck with strip theory
 };

@@ -269,7 +269,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadDeck{"wavemod6", "SeaState.dat", "WaveMod        - Incident", "   6   WaveMod   - x", {"SeaState.dat:16 WaveMod = 6"}},
         BadDeck{"wavemod5_no_root", "SeaState.dat", "WaveMod        - Incident", "   5   WaveMod   - x", {"SeaState.dat:33: WvKinFile", "ROOT.Elev"}},
         BadDeck{"spreading", "SeaState.dat", " WaveDirMod ", "   1   WaveDirMod   - x", {"SeaState.dat:26 WaveDirMod = 1", "spreading"}},
-        BadDeck{"current", "SeaState.dat", " CurrMod ", "   1   CurrMod   - x", {"SeaState.dat:48 CurrMod = 1", "currents"}},
+        BadDeck{"current", "SeaState.dat", " CurrMod ", "   2   CurrMod   - x", {"SeaState.dat:48 CurrMod = 2", "user-defined current"}},
         BadDeck{"cutoffs", "SeaState.dat", " WvHiCOff ", "   0.1   WvHiCOff   - x", {"SeaState.dat:24: WvHiCOff: expected above WvLowCOff"}},
         BadDeck{"wavehs_nan", "SeaState.dat", " WaveHs ", "   NaN   WaveHs   - x", {"SeaState.dat:20: WaveHs: expected a finite number, got 'NaN'"}},
         BadDeck{"towerfile", "NRELOffshrBsline5MW_OC4DeepCwindSemi_ElastoDyn_Tower.dat", "", "<delete>", {"ElastoDyn.dat:116", "TwrFile", "does not exist"}},
@@ -352,7 +352,9 @@ TEST(OpenFastDeck, MapLinesAndRepeat) {
   EXPECT_NE(line_with(y, "seabed_friction: 1").find(kMap + ":4 CB"), std::string::npos);
   const YAML::Node m = YAML::Load(y)["mooring"]["lines"];
   ASSERT_EQ(m.size(), 3u);
-  const double expect[3][2] = {{418.8, 725.383}, {418.8, -725.383}, {-837.6, 0.0}};  // line1, repeat 240, repeat 120
+  // line1, repeat 240, repeat 120, each turned clockwise (MAP's own numbering, as the r-test baseline
+  // 5MW_OC4Semi_Linear.outb shows: its T[2] is the line anchored at 180 deg; tests/apps/rtest_linear_baseline_test.cpp)
+  const double expect[3][2] = {{418.8, 725.383}, {-837.6, 0.0}, {418.8, -725.383}};
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_NEAR(m[i]["anchor"][0].as<double>(), expect[i][0], 2e-4) << i;
     EXPECT_NEAR(m[i]["anchor"][1].as<double>(), expect[i][1], 2e-4) << i;
@@ -360,7 +362,7 @@ TEST(OpenFastDeck, MapLinesAndRepeat) {
     EXPECT_DOUBLE_EQ(m[i]["fairlead"][2].as<double>(), -14.0);
     EXPECT_DOUBLE_EQ(m[i]["length"].as<double>(), 835.35);
   }
-  EXPECT_NE(line_with(y, "name: line3").find("turned 120 deg by repeat :17"), std::string::npos);
+  EXPECT_NE(line_with(y, "name: line3").find("turned 120 deg clockwise by repeat :17"), std::string::npos);
 }
 
 struct BadMap {
