@@ -431,7 +431,12 @@ TEST(OpenFastDeck, NoAerodynamicsNoRotorChannels) {
   const fs::path fst = copy_deck("noaero");
   edit_line(fst, " CompAero ", "          0   CompAero        - x");
   edit_line(fst, " CompServo ", "          0   CompServo       - x");
-  const std::string y = io::import_deck(fst.string(), fst.parent_path().string(), allow_all()).yaml;
+  // The deck's rotor turns (ElastoDyn RotSpeed 9 rpm): without aerodynamics fowtsim has no rotor to
+  // spin, an approximation named rotor_as_mass (tests/io/openfast_linear_deck_test.cpp).
+  EXPECT_NE(import_error(fst, allow_all()).find("--allow rotor_as_mass"), std::string::npos);
+  io::DeckImportOptions o = allow_all();
+  o.allow.insert("rotor_as_mass");
+  const std::string y = io::import_deck(fst.string(), fst.parent_path().string(), o).yaml;
   EXPECT_EQ(y.find("\nrotor:"), std::string::npos);
   const std::string ch = line_with(y, "  channels: [");
   for (const char* n : {"RotSpeed", "GenSpeed", "GenPwr", "RotTorq"}) EXPECT_EQ(ch.find(std::string(" ") + n + ","), std::string::npos) << n;
