@@ -8,6 +8,17 @@
 namespace fowt::io::deck {
 
 namespace {
+/// SeaState's OutList (or its OUTPUT CHANNELS table) as the case's outputs.
+void map_seastate_channels(const DeckFile& ss, Context& c) {
+  for (const std::string& n : ss.out_list("OutList")) c.out.add("channels", n + "|" + ss.name());
+  for (const std::string& l : ss.lines())
+    if (l.rfind("--", 0) == 0 && l.find("OUTPUT CHANNELS") != std::string::npos) {
+      for (const auto& row : ss.section("OUTPUT CHANNELS", 0))
+        for (const std::string& n : row.second) c.out.add("channels", n + "|" + ss.name());
+      break;
+    }
+}
+
 void map_spectral_sea(const DeckFile& ss, long mod, double lo, double hi, const std::string& dir, const std::string& spread, Context& c);
 
 /// SeaState CurrMod 1 (SeaState's Current module): the sub-surface current CurrSSV0 ((z + h) / h)^(1/7),
@@ -70,7 +81,10 @@ void map_seastate(const DeckFile& ss, Context& c) {
     c.diff_cutoff_rads = ss.number("WvHiCOffD");
     c.diff_cutoff_where = ss.get("WvHiCOffD").where();
   }
-  if (mod == 0) return;
+  if (mod == 0) {  // still water: its output channels all the same (Wave1Elev, zero)
+    map_seastate_channels(ss, c);
+    return;
+  }
   if (mod == 4 || mod > 5) {
     c.refuse(ss.get("WaveMod"), "only still water (0), regular (1), JONSWAP (2), white noise (3) and an elevation record (5) are supported");
     return;
@@ -127,13 +141,7 @@ void map_seastate(const DeckFile& ss, Context& c) {
     }
     map_spectral_sea(ss, mod, lo, top, dir, spread, c);
   }
-  for (const std::string& n : ss.out_list("OutList")) c.out.add("channels", n + "|" + ss.name());
-  for (const std::string& l : ss.lines())
-    if (l.rfind("--", 0) == 0 && l.find("OUTPUT CHANNELS") != std::string::npos) {
-      for (const auto& row : ss.section("OUTPUT CHANNELS", 0))
-        for (const std::string& n : row.second) c.out.add("channels", n + "|" + ss.name());
-      break;
-    }
+  map_seastate_channels(ss, c);
 }
 
 namespace {

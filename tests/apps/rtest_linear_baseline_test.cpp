@@ -27,7 +27,7 @@ using fowt::test::read_csv_table;
 
 const fs::path kDir = fs::path(FOWT_REFERENCE_DIR) / "openfast_r_test";
 
-struct Run {
+struct DeckRun {
   fowt::test::CsvTable t;
   fowt::io::OutTable ref, run;
   std::size_t row(const std::string& ch) const {
@@ -45,7 +45,7 @@ struct Run {
   }
 };
 
-Run run_deck(const std::string& deck) {
+DeckRun run_deck(const std::string& deck) {
   const fs::path out = fowt::test::fresh_temp_dir("fowt_rtest_lin_" + deck);
   fs::create_directories(out);
   const fs::path fst = kDir / deck / (deck + ".fst");
@@ -54,7 +54,7 @@ Run run_deck(const std::string& deck) {
   EXPECT_EQ(WEXITSTATUS(rc), 0) << fowt::test::slurp(out / "run.log");
   const fs::path base = kDir / deck / (deck + ".outb"), mine = out / (deck + ".out");
   EXPECT_EQ(WEXITSTATUS(fowt::test::run_cli("compare " + base.string() + " " + mine.string() + " -o " + (out / "compare.csv").string())), 0);
-  Run r{read_csv_table(out / "compare.csv"), fowt::io::read_output_table(base.string()), fowt::io::read_output_table(mine.string())};
+  DeckRun r{read_csv_table(out / "compare.csv"), fowt::io::read_output_table(base.string()), fowt::io::read_output_table(mine.string())};
   fs::remove_all(out);
   return r;
 }
@@ -62,17 +62,17 @@ Run run_deck(const std::string& deck) {
 }  // namespace
 
 TEST(RtestLinearBaseline, Oc4SemiSettlesAsOpenFast) {
-  const Run c = run_deck("5MW_OC4Semi_Linear");
+  const DeckRun c = run_deck("5MW_OC4Semi_Linear");
   // Surge: mean -3.226 mm (OpenFAST) / -2.901 mm (fowtsim), r 0.9958; at 5 s -9.376 / -9.417 mm.
   EXPECT_GT(c.get("PtfmSurge", "correlation"), 0.99);
   EXPECT_NEAR(c.get("PtfmSurge", "mean_run"), -0.0032255, 0.0005);
-  EXPECT_NEAR(Run::last(c.run, "PtfmSurge"), -0.009376, 0.0005);
+  EXPECT_NEAR(DeckRun::last(c.run, "PtfmSurge"), -0.009376, 0.0005);
   // Heave: mean -4.095 / -4.400 mm, r 0.99995; at 5 s -10.93 / -11.66 mm.
   EXPECT_GT(c.get("PtfmHeave", "correlation"), 0.999);
-  EXPECT_NEAR(Run::last(c.run, "PtfmHeave"), -0.010934, 0.0012);
+  EXPECT_NEAR(DeckRun::last(c.run, "PtfmHeave"), -0.010934, 0.0012);
   // Pitch: mean -0.01781 / -0.01672 deg, r 0.9987; at 5 s -0.05119 / -0.05108 deg.
   EXPECT_GT(c.get("PtfmPitch", "correlation"), 0.995);
-  EXPECT_NEAR(Run::last(c.run, "PtfmPitch"), -0.051191, 0.003);
+  EXPECT_NEAR(DeckRun::last(c.run, "PtfmPitch"), -0.051191, 0.003);
   // MAP++'s lines (T[k] matched with FAIRTENk): line 2, anchored at 180 deg, slackens with the
   // surge to -x: mean 1,107,077 / 1,107,085 N, std 190.8 / 193.1 N, r 0.9978; the other two hold
   // 1,107,291 / 1,107,279 N and 1,107,289 / 1,107,279 N; the anchors 650,969 / 650,980 N (line 2).
@@ -91,14 +91,14 @@ TEST(RtestLinearBaseline, Oc4SemiSettlesAsOpenFast) {
 }
 
 TEST(RtestLinearBaseline, Oc3SparSettlesAsOpenFast) {
-  const Run c = run_deck("5MW_OC3Spar_Linear");
+  const DeckRun c = run_deck("5MW_OC3Spar_Linear");
   // 2 s: surge r 0.908, at 2 s -5.44 / -7.12 mm; pitch r 0.923, at 2 s -0.00459 / -0.00583 deg;
   // heave r 0.960, at 2 s +1.74 / +0.92 mm; fairlead 1: mean 911,095 / 911,084 N.
   EXPECT_GT(c.get("PtfmSurge", "correlation"), 0.85);
-  EXPECT_NEAR(Run::last(c.run, "PtfmSurge"), -0.005436, 0.0025);
+  EXPECT_NEAR(DeckRun::last(c.run, "PtfmSurge"), -0.005436, 0.0025);
   EXPECT_GT(c.get("PtfmPitch", "correlation"), 0.85);
-  EXPECT_NEAR(Run::last(c.run, "PtfmPitch"), -0.0045856, 0.002);
+  EXPECT_NEAR(DeckRun::last(c.run, "PtfmPitch"), -0.0045856, 0.002);
   EXPECT_GT(c.get("PtfmHeave", "correlation"), 0.9);
-  EXPECT_NEAR(Run::last(c.run, "PtfmHeave"), 0.0017393, 0.0012);
+  EXPECT_NEAR(DeckRun::last(c.run, "PtfmHeave"), 0.0017393, 0.0012);
   EXPECT_NEAR(c.get("T[1]", "mean_run"), 911094.66, 30.0);
 }
