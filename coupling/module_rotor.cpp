@@ -28,7 +28,7 @@ void RotorModule::evaluate(const LoadState& s, MatX& M, VecX& F, PlatformSnapsho
 
 void RotorModule::add_tangent(const LoadState& s, MatX& C, MatX& K) const {
   const int iv = dof_offset();
-  C(iv, iv) += rotor_->brake_damping(s.v(iv));
+  C(iv, iv) += rotor_->brake_damping(s.v(iv)) + rotor_->generator_damping(s.v(iv));
   if (rotor_->n_blade_dofs() > 0) {
     const TowerCoupling& tower = tower_->tower();
     const aero::RotorKinematics kin = rotor_->kinematics(s.body, tower, tower_->eta(s.q), tower_->eta_dot(s.v),
