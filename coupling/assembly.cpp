@@ -78,16 +78,34 @@ std::unique_ptr<PotentialFlowModule> potential_flow_module(const SystemDefinitio
   return std::make_unique<PotentialFlowModule>(std::move(pf), def.sea, std::move(exc), def.sim.dt_s);
 }
 
+/// A builder's message as errors of the case's key `key`: each line not already under it prefixed.
+InputError under_key(const InputError& e, const std::string& key) {
+  std::istringstream lines(e.what());
+  std::string out;
+  for (std::string l; std::getline(lines, l);) {
+    const bool under = l.rfind(key + ":", 0) == 0 || l.rfind(key + ".", 0) == 0 || l.rfind(key + "[", 0) == 0;
+    out += (out.empty() ? "" : "\n") + (under ? l : key + ": " + l);
+  }
+  return InputError(out);
+}
+
 /// The flexible tower; what only the model can check (stations, stiffness, mesh, mode count) said
 /// as errors of the case's `tower` key, each line of the message.
 structure::FlexibleTower tower_model(const structure::FlexibleTowerInput& in) {
   try {
     return structure::FlexibleTower::create(in);
   } catch (const InputError& e) {
-    std::istringstream lines(e.what());
-    std::string out;
-    for (std::string l; std::getline(lines, l);) out += (out.empty() ? "tower: " : "\ntower: ") + l;
-    throw InputError(out);
+    throw under_key(e, "tower");
+  }
+}
+
+/// The rotor's aerodynamics; what only the model can check (blade span against the airfoils,
+/// precone, ...) said as errors of the case's `rotor` key.
+std::shared_ptr<const aero::RotorAero> rotor_model(const aero::RotorDefinition& def) {
+  try {
+    return std::make_shared<const aero::RotorAero>(def);
+  } catch (const InputError& e) {
+    throw under_key(e, "rotor");
   }
 }
 
@@ -97,10 +115,7 @@ std::shared_ptr<const ElasticBlades> elastic_blades(const SystemDefinition& def)
   try {
     return std::make_shared<const ElasticBlades>(*def.rotor->elastic_blades, def.rotor->rotor, def.sea.gravity_ms2);
   } catch (const InputError& e) {
-    std::istringstream lines(e.what());
-    std::string out;
-    for (std::string l; std::getline(lines, l);) out += (out.empty() ? "rotor.blades: " : "\nrotor.blades: ") + l;
-    throw InputError(out);
+    throw under_key(e, "rotor.blades");
   }
 }
 
@@ -187,7 +202,7 @@ System build_system(const SystemDefinition& def, const BuildOptions& options) {
   const std::shared_ptr<const aero::WindField> wind = aero::has_wind(def.wind) ? aero::make_wind(def.wind) : nullptr;
   if (def.rotor) {
     if (!tower_module) throw InputError("rotor: needs a `tower` section to stand on");
-    auto rotor = std::make_shared<const aero::RotorAero>(def.rotor->rotor);
+    auto rotor = rotor_model(def.rotor->rotor);
     auto coupling =
         std::make_shared<RotorCoupling>(rotor, def.rotor->drivetrain, wind ? wind : std::make_shared<const aero::StillAir>());
     if (def.rotor->elastic_blades) coupling->set_elastic_blades(elastic_blades(def));

@@ -218,6 +218,63 @@ control::InductionGeneratorDefinition read_generator(const Node& g, double effic
 
 }  // namespace
 
+/// rotor.blades: rigid (the default) or ElastoDyn's modal blades from its blade file.
+void read_blades(const Node& b, const aero::RotorDefinition& def, const std::optional<structure::RnaInput>& rna,
+                 coupling::RotorSetup& rs) {
+  b.allow_only({"model", "blade_file", "n_nodes", "tip_mass"});
+  const std::string model = b.text("model", "rigid");
+  if (model != "rigid" && model != "elastic") {
+    b.error_at("model", "expected rigid or elastic, got '" + model + "'");
+  } else if (model == "elastic") {
+    std::string path;
+    if (b.has("blade_file")) path = b.relative_to_file(b.text("blade_file"));
+    else if (rna && !rna->blade_file.empty()) path = rna->blade_file;
+    const int n_nodes = static_cast<int>(b.integer("n_nodes", 50));
+    if (n_nodes < 2 || n_nodes > 1000) b.error_at("n_nodes", "expected 2 .. 1000 structural nodes (ElastoDyn's BldNodes)");
+    const double tip_mass = b.non_negative("tip_mass", 0.0);
+    if (path.empty()) {
+      b.error("elastic blades need ElastoDyn's blade file: give blades.blade_file, or tower.rna.elastodyn.blade_file");
+    } else if (!def.blade.nodes.empty() && n_nodes >= 2 && n_nodes <= 1000) {
+      const double tip_r = rna && rna->tip_radius_m > 0.0 ? rna->tip_radius_m : def.hub_radius_m + def.blade.nodes.back().span_m;
+      try {
+        coupling::ElasticBladesDefinition eb;
+        eb.modal = blade_modal_input(read_elastodyn_blade(path), def.hub_radius_m, tip_r, n_nodes, tip_mass);
+        rs.elastic_blades = eb;  // what only the modal model can check is its builder's (coupling/assembly.cpp)
+      } catch (const InputError& e) {
+        b.error_at(b.has("blade_file") ? "blade_file" : "model", e.what());
+      }
+    }
+  }
+}
+
+/// rotor.shutdown: a grid loss / scheduled stop (control/shutdown_controller.hpp).
+control::ShutdownParams read_shutdown(const Node& sd, bool has_controller) {
+  sd.allow_only({"time", "overspeed_rpm", "pitch_rate_deg_s", "pitch_deg", "torque_rate", "brake_delay"});
+  control::ShutdownParams p;
+  p.shutdown_time_s = sd.non_negative("time", p.shutdown_time_s);
+  if (sd.has("overspeed_rpm")) p.overspeed_gen_speed_rads = sd.positive("overspeed_rpm") * kRpmToRads;
+  p.pitch_rate_rads = sd.positive("pitch_rate_deg_s", p.pitch_rate_rads * kRadToDeg) * kDegToRad;
+  p.feather_pitch_rad = sd.number("pitch_deg", p.feather_pitch_rad * kRadToDeg) * kDegToRad;
+  if (sd.has("torque_rate")) p.torque_rate_Nms = sd.positive("torque_rate");
+  if (sd.has("brake_delay")) p.brake_delay_s = sd.non_negative("brake_delay", 0.0);
+  if (!sd.has("time") && !sd.has("overspeed_rpm")) sd.error("expected `time` [s] and/or `overspeed_rpm` (the trigger)");
+  if (!has_controller) sd.error("a shutdown wraps the rotor's controller: give `controller` too");
+  return p;
+}
+
+/// rotor.initial: the start's rotor speed and pitch, or the steady operating point.
+void read_initial(const Node& i, coupling::RotorSetup& rs) {
+  i.allow_only({"rotor_speed_rpm", "pitch_deg", "steady"});
+  const double rpm = i.number("rotor_speed_rpm", 0.0), pitch = i.number("pitch_deg", 0.0);
+  // A rotor turning backwards, or a pitch no blade reaches (ROSCO's limits: feathered at 90 deg,
+  // a few degrees below fine pitch), is a typo, not a start.
+  if (rpm < 0.0) i.error_at("rotor_speed_rpm", "must be >= 0 rpm, got " + format_number(rpm));
+  if (pitch < -10.0 || pitch > 95.0) i.error_at("pitch_deg", "must be in [-10, 95] deg, got " + format_number(pitch));
+  rs.initial_rotor_speed_rads = rpm * kRpmToRads;
+  rs.initial_pitch_rad = pitch * kDegToRad;
+  rs.steady_start = i.boolean("steady", !(i.has("rotor_speed_rpm") || i.has("pitch_deg")));
+}
+
 void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optional<structure::RnaInput>& rna) {
   n.allow_only({"blade", "airfoils", "n_blades", "hub_radius", "precone_deg", "shaft_tilt_deg", "apex", "air_density",
                 "bem", "tower_influence", "nacelle_drag", "drivetrain", "controller", "generator", "initial", "shutdown", "blades"});
@@ -266,33 +323,7 @@ void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optio
     n.error_at("blade", "missing: the AeroDyn blade file");
   }
 
-  // rotor.blades: rigid (the default) or ElastoDyn's modal blades from its blade file.
-  if (auto b = n.optional_child("blades")) {
-    b->allow_only({"model", "blade_file", "n_nodes", "tip_mass"});
-    const std::string model = b->text("model", "rigid");
-    if (model != "rigid" && model != "elastic") {
-      b->error_at("model", "expected rigid or elastic, got '" + model + "'");
-    } else if (model == "elastic") {
-      std::string path;
-      if (b->has("blade_file")) path = b->relative_to_file(b->text("blade_file"));
-      else if (rna && !rna->blade_file.empty()) path = rna->blade_file;
-      const int n_nodes = static_cast<int>(b->integer("n_nodes", 50));
-      if (n_nodes < 2 || n_nodes > 1000) b->error_at("n_nodes", "expected 2 .. 1000 structural nodes (ElastoDyn's BldNodes)");
-      const double tip_mass = b->non_negative("tip_mass", 0.0);
-      if (path.empty()) {
-        b->error("elastic blades need ElastoDyn's blade file: give blades.blade_file, or tower.rna.elastodyn.blade_file");
-      } else if (!def.blade.nodes.empty() && n_nodes >= 2 && n_nodes <= 1000) {
-        const double tip_r = rna && rna->tip_radius_m > 0.0 ? rna->tip_radius_m : def.hub_radius_m + def.blade.nodes.back().span_m;
-        try {
-          coupling::ElasticBladesDefinition eb;
-          eb.modal = blade_modal_input(read_elastodyn_blade(path), def.hub_radius_m, tip_r, n_nodes, tip_mass);
-          rs.elastic_blades = eb;  // what only the modal model can check is its builder's (coupling/assembly.cpp)
-        } catch (const InputError& e) {
-          b->error_at(b->has("blade_file") ? "blade_file" : "model", e.what());
-        }
-      }
-    }
-  }
+  if (auto b = n.optional_child("blades")) read_blades(*b, def, rna, rs);
 
   // Drivetrain: rotor inertia from the RNA's blades and hub unless given.
   double rotor_inertia = 0.0;
@@ -324,43 +355,12 @@ void read_rotor(const Node& n, coupling::SystemDefinition& sys, const std::optio
       g->error("a generator on the grid sets the torque itself (ServoDyn VSContrl 0): give no `controller` with it "
                "(the blades stay at rotor.initial.pitch_deg)");
   }
-  if (auto sd = n.optional_child("shutdown")) {  // a grid loss / scheduled stop (control/shutdown_controller.hpp)
-    sd->allow_only({"time", "overspeed_rpm", "pitch_rate_deg_s", "pitch_deg", "torque_rate", "brake_delay"});
-    control::ShutdownParams p;
-    p.shutdown_time_s = sd->non_negative("time", p.shutdown_time_s);
-    if (sd->has("overspeed_rpm")) p.overspeed_gen_speed_rads = sd->positive("overspeed_rpm") * kRpmToRads;
-    p.pitch_rate_rads = sd->positive("pitch_rate_deg_s", p.pitch_rate_rads * kRadToDeg) * kDegToRad;
-    p.feather_pitch_rad = sd->number("pitch_deg", p.feather_pitch_rad * kRadToDeg) * kDegToRad;
-    if (sd->has("torque_rate")) p.torque_rate_Nms = sd->positive("torque_rate");
-    if (sd->has("brake_delay")) p.brake_delay_s = sd->non_negative("brake_delay", 0.0);
-    if (!sd->has("time") && !sd->has("overspeed_rpm")) sd->error("expected `time` [s] and/or `overspeed_rpm` (the trigger)");
-    if (!n.has("controller")) sd->error("a shutdown wraps the rotor's controller: give `controller` too");
-    rs.shutdown = p;
-  }
-  if (auto i = n.optional_child("initial")) {
-    i->allow_only({"rotor_speed_rpm", "pitch_deg", "steady"});
-    const double rpm = i->number("rotor_speed_rpm", 0.0), pitch = i->number("pitch_deg", 0.0);
-    // A rotor turning backwards, or a pitch no blade reaches (ROSCO's limits: feathered at 90 deg,
-    // a few degrees below fine pitch), is a typo, not a start.
-    if (rpm < 0.0) i->error_at("rotor_speed_rpm", "must be >= 0 rpm, got " + format_number(rpm));
-    if (pitch < -10.0 || pitch > 95.0) i->error_at("pitch_deg", "must be in [-10, 95] deg, got " + format_number(pitch));
-    rs.initial_rotor_speed_rads = rpm * kRpmToRads;
-    rs.initial_pitch_rad = pitch * kDegToRad;
-    rs.steady_start = i->boolean("steady", !(i->has("rotor_speed_rpm") || i->has("pitch_deg")));
-  }
+  if (auto sd = n.optional_child("shutdown")) rs.shutdown = read_shutdown(*sd, n.has("controller"));
+  if (auto i = n.optional_child("initial")) read_initial(*i, rs);
   if (!sys.tower) n.error("a rotor needs a `tower` section (with `modes: {fore_aft: 0, side_side: 0}` for a rigid one)");
 
-  // What only the model checks (blade span against airfoils, precone, ...).
-  if (n.errors()->empty()) {
-    try {
-      const aero::RotorAero check(def);
-      if (rs.elastic_blades) {
-        const coupling::ElasticBlades blades_check(*rs.elastic_blades, def, 9.81);
-      }
-    } catch (const InputError& e) {
-      n.error(e.what());
-    }
-  }
+  // What only the models can check (blade span against airfoils, precone, the blades' modal model)
+  // is the builder's, as errors of `rotor` (coupling/assembly.cpp).
   sys.rotor = std::move(rs);
 }
 
