@@ -183,6 +183,57 @@ void excitation(const IncidentWaves& w, const RigidModeOptions& opt, const std::
 
 }  // namespace
 
+namespace {
+
+/// The irregular frequencies (John 1950) are the eigenvalues of the interior problem of the
+/// sources' potential: Laplace's equation inside the body, phi = 0 on its wetted surface, dphi/dz
+/// = nu phi on the interior free surface. With sources sigma also on that lid, the condition there
+/// is replaced by dphi/dz = -nu phi (from below), whose interior problem has none (Green's
+/// identity: int |grad phi|^2 = -nu int_lid phi^2), and the exterior problem is unchanged. On
+/// the lid dphi/dz - nu phi = 4 pi sigma (the sources' jump: G satisfies the free-surface
+/// condition off the source, its 1/r + 1/r' = 2/r there), so the lid's equation is
+/// phi + (2 pi / nu) sigma = 0. (A Dirichlet lid, phi = 0, also removes them but leaves the
+/// interior potential discontinuous at the waterline, and its sources singular there.)
+///
+/// The lid's panels (the mesh's own, in the symmetry used, or generated from the waterline) added
+/// to the body's `p` (and `given`).
+void add_irregular_lid(const PanelMesh& mesh, const PanelMesh& wet, const GreenFunction& g, std::vector<PanelGeometry>& p,
+                       std::vector<Panel>& given) {
+  if (!(g.free_surface_nu() > 0.0))
+    throw InputError("panel solve (" + g.name() + "): the irregular-frequency lid needs a finite frequency (the wave Green function)");
+  // The mesh's own lid panels (in the symmetry used), or a lid generated from the waterline.
+  PanelMesh own = mesh;
+  own.panels.clear();
+  for (const Panel& x : mesh.panels)
+    if (is_lid_panel(x)) own.panels.push_back(x);
+  if (!own.panels.empty() && (mesh.symmetric_x != wet.symmetric_x || mesh.symmetric_y != wet.symmetric_y)) {
+    own = unfold_symmetry(own);
+    own.symmetric_x = own.symmetric_y = false;
+  }
+  const PanelMesh lid = own.panels.empty() ? waterline_lid(wet) : own;
+  for (const Panel& x : lid.panels) {
+    PanelGeometry q = panel_geometry(x);
+    if (q.n >= 3 && q.area > 0.0) p.push_back(q), given.push_back(x);
+  }
+}
+
+/// The modes' parity classes under the symmetry used (one class without symmetry), and each
+/// class's modes.
+void parity_classes(bool use_x, bool use_y, std::vector<ParityClass>& classes, std::vector<std::vector<int>>& modes) {
+  std::array<bool, 6> done{};
+  for (int m = 0; m < 6; ++m) {
+    if (done[m]) continue;
+    const int ex = use_x ? kParity[m][0] : 1, ey = use_y ? kParity[m][1] : 1;
+    std::vector<int> cls;
+    for (int k = m; k < 6; ++k)
+      if ((use_x ? kParity[k][0] : 1) == ex && (use_y ? kParity[k][1] : 1) == ey) cls.push_back(k), done[k] = true;
+    classes.push_back({ex, ey});
+    modes.push_back(cls);
+  }
+}
+
+}  // namespace
+
 RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& g, const RigidModeOptions& opt,
                                     const IncidentWaves* waves) {
   PanelMesh wet = wetted_part(mesh);
@@ -200,33 +251,7 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
   }
   if (p.empty()) throw InputError((mesh.source.empty() ? std::string("mesh") : mesh.source) + ": no wetted panel to solve for");
   const std::size_t nb = p.size();
-  // The irregular frequencies (John 1950) are the eigenvalues of the interior problem of the
-  // sources' potential: Laplace's equation inside the body, phi = 0 on its wetted surface, dphi/dz
-  // = nu phi on the interior free surface. With sources sigma also on that lid, the condition there
-  // is replaced by dphi/dz = -nu phi (from below), whose interior problem has none (Green's
-  // identity: int |grad phi|^2 = -nu int_lid phi^2), and the exterior problem is unchanged. On
-  // the lid dphi/dz - nu phi = 4 pi sigma (the sources' jump: G satisfies the free-surface
-  // condition off the source, its 1/r + 1/r' = 2/r there), so the lid's equation is
-  // phi + (2 pi / nu) sigma = 0. (A Dirichlet lid, phi = 0, also removes them but leaves the
-  // interior potential discontinuous at the waterline, and its sources singular there.)
-  if (opt.irregular_lid) {
-    if (!(g.free_surface_nu() > 0.0))
-      throw InputError("panel solve (" + g.name() + "): the irregular-frequency lid needs a finite frequency (the wave Green function)");
-    // The mesh's own lid panels (in the symmetry used), or a lid generated from the waterline.
-    PanelMesh own = mesh;
-    own.panels.clear();
-    for (const Panel& x : mesh.panels)
-      if (is_lid_panel(x)) own.panels.push_back(x);
-    if (!own.panels.empty() && (mesh.symmetric_x != wet.symmetric_x || mesh.symmetric_y != wet.symmetric_y)) {
-      own = unfold_symmetry(own);
-      own.symmetric_x = own.symmetric_y = false;
-    }
-    const PanelMesh lid = own.panels.empty() ? waterline_lid(wet) : own;
-    for (const Panel& x : lid.panels) {
-      PanelGeometry q = panel_geometry(x);
-      if (q.n >= 3 && q.area > 0.0) p.push_back(q), given.push_back(x);
-    }
-  }
+  if (opt.irregular_lid) add_irregular_lid(mesh, wet, g, p, given);
   std::vector<Image> images;
   for (int sy : {1, -1})
     for (int sx : {1, -1}) {
@@ -266,16 +291,7 @@ RigidModeSolution solve_rigid_modes(const PanelMesh& mesh, const GreenFunction& 
   // The parity classes of the modes (one without symmetry) and their modes.
   std::vector<ParityClass> classes;
   std::vector<std::vector<int>> modes;
-  std::array<bool, 6> done{};
-  for (int m = 0; m < 6; ++m) {
-    if (done[m]) continue;
-    const int ex = use_x ? kParity[m][0] : 1, ey = use_y ? kParity[m][1] : 1;
-    std::vector<int> cls;
-    for (int k = m; k < 6; ++k)
-      if ((use_x ? kParity[k][0] : 1) == ex && (use_y ? kParity[k][1] : 1) == ey) cls.push_back(k), done[k] = true;
-    classes.push_back({ex, ey});
-    modes.push_back(cls);
-  }
+  parity_classes(use_x, use_y, classes, modes);
   std::vector<Eigen::MatrixXd> Kr, Sr;
   std::vector<Eigen::MatrixXcd> Kc, Sc;
   if (g.real_valued()) {
