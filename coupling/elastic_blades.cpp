@@ -88,7 +88,8 @@ aero::BladeDeflection ElasticBlades::make_deflection() const {
 ElasticBladeTerms ElasticBlades::make_terms() const {
   ElasticBladeTerms t;
   const int n = n_dofs();
-  t.M_bb = MatX::Zero(n, n);
+  t.M_bb = MatX::Zero(n, n);  // constant: every blade's M, once
+  for (int k = 0; k < n_blades_; ++k) t.M_bb.block<3, 3>(3 * k, 3 * k) = model_.mass();
   t.S.setZero(3, n);
   t.H.setZero(3, n);
   t.F_b = VecX::Zero(n);
@@ -162,7 +163,6 @@ void ElasticBlades::evaluate(const aero::RotorKinematics& kin, const aero::Rotor
     const double p = kin.pitch_rad[K], c = std::cos(p), s = std::sin(p);
     const Vec3 qk = q.segment<3>(3 * k), vk = v.segment<3>(3 * k);
     const int o = 3 * k;
-    t.M_bb.block<3, 3>(o, o) = model_.mass();
     // Generalised aerodynamic force: the element loads on the shapes at the BEM's nodes.
     Vec3 Q = Vec3::Zero();
     for (int j = 0; j < n_aero_; ++j) {

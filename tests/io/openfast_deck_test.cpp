@@ -16,9 +16,13 @@
 #include "core/error.hpp"
 #include "io/case_file.hpp"
 #include "io/openfast_deck.hpp"
+#include "support/deck_edit.hpp"
 
 using namespace fowt;
 namespace fs = std::filesystem;
+
+using fowt::test::edit_line;
+using fowt::test::line_with;
 
 namespace {
 
@@ -35,14 +39,6 @@ io::DeckImportOptions allow_all() {
 
 std::string import_yaml() { return io::import_deck(kFst.string(), kFst.parent_path().string(), allow_all()).yaml; }
 
-/// The line of the YAML holding `needle` ("" if none).
-std::string line_with(const std::string& yaml, const std::string& needle) {
-  std::istringstream is(yaml);
-  for (std::string l; std::getline(is, l);)
-    if (l.find(needle) != std::string::npos) return l;
-  return "";
-}
-
 /// A copy of the deck (with 5MW_Baseline beside it) in a fresh folder; returns the .fst's path.
 fs::path copy_deck(const std::string& tag) {
   const fs::path d = fs::temp_directory_path() / ("fowt_deck_" + tag + std::to_string(::getpid()));
@@ -54,24 +50,6 @@ fs::path copy_deck(const std::string& tag) {
     if (e.path().extension() == ".Elev") fs::copy(e.path(), d / e.path().filename());
   for (auto& e : fs::recursive_directory_iterator(d)) fs::permissions(e.path(), fs::perms::owner_write, fs::perm_options::add);
   return d / "5MW_OC4Semi_WSt_WavesWN" / "5MW_OC4Semi_WSt_WavesWN.fst";
-}
-
-/// Replaces the first line of `file` containing `find` by `repl` (the whole line).
-void edit_line(const fs::path& file, const std::string& find, const std::string& repl) {
-  std::ifstream in(file);
-  std::stringstream out;
-  bool done = false;
-  for (std::string l; std::getline(in, l);) {
-    if (!done && l.find(find) != std::string::npos) {
-      out << repl << "\n";
-      done = true;
-    } else {
-      out << l << "\n";
-    }
-  }
-  in.close();
-  ASSERT_TRUE(done) << find << " not in " << file;
-  std::ofstream(file) << out.str();
 }
 
 std::string import_error(const fs::path& fst, const io::DeckImportOptions& o) {

@@ -14,9 +14,13 @@
 #include "core/error.hpp"
 #include "io/case_file.hpp"
 #include "io/openfast_deck.hpp"
+#include "support/deck_edit.hpp"
 
 using namespace fowt;
 namespace fs = std::filesystem;
+
+using fowt::test::edit_line;
+using fowt::test::line_with;
 
 namespace {
 
@@ -31,13 +35,6 @@ io::DeckImportOptions allow(std::initializer_list<const char*> extra = {}) {
   o.allow = {"rigid_blades", "rigid_drivetrain", "fixed_yaw", "rotor_as_mass"};
   for (const char* e : extra) o.allow.insert(e);
   return o;
-}
-
-std::string line_with(const std::string& yaml, const std::string& needle) {
-  std::istringstream is(yaml);
-  for (std::string l; std::getline(is, l);)
-    if (l.find(needle) != std::string::npos) return l;
-  return "";
 }
 
 std::string import_error(const fs::path& fst, const io::DeckImportOptions& o) {
@@ -57,24 +54,6 @@ fs::path copy_deck(const std::string& deck, const std::string& tag) {
   for (const std::string& sub : {deck, std::string("5MW_Baseline")}) fs::copy(kDir / sub, d / sub, fs::copy_options::recursive);
   for (auto& e : fs::recursive_directory_iterator(d)) fs::permissions(e.path(), fs::perms::owner_write, fs::perm_options::add);
   return d / deck / (deck + ".fst");
-}
-
-/// Replaces the first line of `file` containing `find` by `repl`.
-void edit_line(const fs::path& file, const std::string& find, const std::string& repl) {
-  std::ifstream in(file);
-  std::stringstream out;
-  bool done = false;
-  for (std::string l; std::getline(in, l);) {
-    if (!done && l.find(find) != std::string::npos) {
-      out << repl << "\n";
-      done = true;
-    } else {
-      out << l << "\n";
-    }
-  }
-  in.close();
-  ASSERT_TRUE(done) << find << " not in " << file;
-  std::ofstream(file) << out.str();
 }
 
 }  // namespace
