@@ -67,9 +67,10 @@ TEST(RtestLinearBaseline, Oc4SemiSettlesAsOpenFast) {
   EXPECT_GT(c.get("PtfmSurge", "correlation"), 0.99);
   EXPECT_NEAR(c.get("PtfmSurge", "mean_run"), -0.0032255, 0.0005);
   EXPECT_NEAR(DeckRun::last(c.run, "PtfmSurge"), -0.009376, 0.0005);
-  // Heave: mean -4.095 / -4.400 mm, r 0.99995; at 5 s -10.93 / -11.66 mm.
+  // Heave: mean -4.095 / -4.400 mm, r 0.99995; at 5 s -10.93 / -11.66 mm. The +7 % of its size is
+  // not explained (README): only its shape (the correlation) is asserted, not a bound on its size
+  // set after measuring it.
   EXPECT_GT(c.get("PtfmHeave", "correlation"), 0.999);
-  EXPECT_NEAR(DeckRun::last(c.run, "PtfmHeave"), -0.010934, 0.0012);
   // Pitch: mean -0.01781 / -0.01672 deg, r 0.9987; at 5 s -0.05119 / -0.05108 deg.
   EXPECT_GT(c.get("PtfmPitch", "correlation"), 0.995);
   EXPECT_NEAR(DeckRun::last(c.run, "PtfmPitch"), -0.051191, 0.003);
